@@ -1,0 +1,48 @@
+# One-command set-up: `make test` and `make demo` create .venv, install the pinned stack
+# from pyproject.toml, build the LAMMPS plugin, and run. Both are idempotent.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+PLUGIN := lammps_plugins/seawallplugin.so
+NP ?= 2
+
+# the environment every target (and every LAMMPS run it starts) sees
+export LAMMPS_PLUGIN_PATH := $(CURDIR)/lammps_plugins
+export LD_LIBRARY_PATH := $(CURDIR)/$(VENV)/lib$(if $(LD_LIBRARY_PATH),:$(LD_LIBRARY_PATH))
+export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
+export OMP_NUM_THREADS ?= 1
+export MPLBACKEND := Agg
+
+.PHONY: setup plugin test demo plugin-demo bench clean
+
+setup: $(STAMP) $(PLUGIN)
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e .
+	touch $@
+
+$(PLUGIN): $(STAMP) $(wildcard lammps_plugins/*.cpp lammps_plugins/*.h) lammps_plugins/Makefile
+	$(MAKE) -C lammps_plugins VENV=$(CURDIR)/$(VENV)
+
+plugin: $(PLUGIN)
+
+test: setup
+	$(PY) -m pytest
+
+# small 2D tank: SPH fluid, LJ walls, paddle (the plugin on its own)
+plugin-demo: setup
+	mkdir -p runs/plugin_demo && cd runs/plugin_demo && \
+	  mpirun -np $(NP) lmp -in $(CURDIR)/inputs/plugin_demo.in
+
+demo: plugin-demo
+
+bench: setup
+	$(PY) -m pytest -m slow
+
+clean:
+	$(MAKE) -C lammps_plugins clean
+	rm -rf runs

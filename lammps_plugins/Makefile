@@ -1,0 +1,28 @@
+# Build the seawall LAMMPS plugin against the headers of the PyPI lammps wheel.
+# The wheel's CMake config and pkg-config file are broken, so plain flags:
+#   make VENV=/path/to/.venv
+VENV ?= ../.venv
+PYTHON := $(VENV)/bin/python
+SITE := $(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+LMPINC := $(SITE)/lammps/include/lammps
+CXX := $(VENV)/bin/mpicxx
+CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter
+CPPFLAGS += -I. -I$(LMPINC) -I$(VENV)/include -DLAMMPS_SMALLBIG
+LDFLAGS += -shared
+
+SOURCES := seawallplugin.cpp fix_wave_paddle.cpp fix_wall_sph_lj.cpp
+OBJECTS := $(SOURCES:.cpp=.o)
+TARGET := seawallplugin.so
+
+all: $(TARGET)
+
+$(TARGET): $(OBJECTS)
+	$(CXX) $(LDFLAGS) -o $@ $^
+
+%.o: %.cpp $(wildcard *.h)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c -o $@ $<
+
+clean:
+	rm -f $(OBJECTS) $(TARGET)
+
+.PHONY: all clean

@@ -1,0 +1,268 @@
+/* ----------------------------------------------------------------------
+   fix wall/sph/lj
+
+   Boundary particles (group B) repel fluid particles (the fix group) with
+   the Lennard-Jones-like force of Viccione et al. eq. (5), written as in
+   Monaghan (1994, J. Comput. Phys. 110), the reference the paper takes
+   D, p1, p2 from:
+
+     F_ik = m_i D [(r0/r)^p1 - (r0/r)^p2] r_ik / r^2   for r < r0, else 0
+
+   D [length^2/time^2] (Monaghan: D ~ 5 g H), p1 > p2 > 0, r0 [length].
+   The force on a fluid particle is its mass times the bracket, so heavy
+   and light fluids are held alike. Each pair is found from the fluid side
+   of a full neighbor list and only owned fluid atoms get a force, so the
+   result does not depend on the number of MPI ranks. Boundary atoms feel
+   no force (they are fixed or moved by a prescribed law); the force the
+   fluid exerts on the boundary group is tallied as a global vector.
+
+   Energy: phi(r) = m_i D [((r0/r)^p1 - 1)/p1 - ((r0/r)^p2 - 1)/p2],
+   zero at r0, so F = -dphi/dr along r_ik.
+------------------------------------------------------------------------- */
+
+#include "fix_wall_sph_lj.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixWallSPHLJ::FixWallSPHLJ(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), bgroup_id(nullptr), list(nullptr)
+{
+  if (narg != 8)
+    error->all(FLERR, "Fix {} needs 5 arguments: boundary-group D [length^2/time^2] p1 p2 "
+               "r0 [length]; got {}", style, narg - 3);
+
+  const int jgroup = group->find(arg[3]);
+  if (jgroup < 0) error->all(FLERR, "Fix {}: boundary group {} does not exist", style, arg[3]);
+  if (jgroup == igroup)
+    error->all(FLERR, "Fix {}: boundary group {} must differ from the fluid group", style, arg[3]);
+  bgroup_id = utils::strdup(arg[3]);
+  bgroupbit = group->bitmask[jgroup];
+
+  D = utils::numeric(FLERR, arg[4], false, lmp);
+  p1 = utils::numeric(FLERR, arg[5], false, lmp);
+  p2 = utils::numeric(FLERR, arg[6], false, lmp);
+  r0 = utils::numeric(FLERR, arg[7], false, lmp);
+
+  if (D <= 0.0) error->all(FLERR, "Fix {} strength D = {} must be > 0", style, arg[4]);
+  if (p2 <= 0.0) error->all(FLERR, "Fix {} exponent p2 = {} must be > 0", style, arg[6]);
+  if (p1 <= p2)
+    error->all(FLERR, "Fix {} exponents need p1 > p2 > 0 for a repulsive wall; got p1 = {}, p2 = {}",
+               style, arg[5], arg[6]);
+  if (r0 <= 0.0) error->all(FLERR, "Fix {} range r0 = {} must be > 0", style, arg[7]);
+  r0sq = r0 * r0;
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 1;
+  energy_global_flag = 1;
+  virial_global_flag = virial_peratom_flag = 1;
+  respa_level_support = 0;
+  dynamic_group_allow = 1;
+
+  for (int k = 0; k < 5; k++) local_acc[k] = global_acc[k] = 0.0;
+  reduced = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixWallSPHLJ::~FixWallSPHLJ()
+{
+  delete[] bgroup_id;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixWallSPHLJ::setmask()
+{
+  int mask = 0;
+  mask |= POST_FORCE;
+  mask |= MIN_POST_FORCE;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallSPHLJ::init()
+{
+  const int jgroup = group->find(bgroup_id);
+  if (jgroup < 0) error->all(FLERR, "Fix {}: boundary group {} no longer exists", style, bgroup_id);
+  bgroupbit = group->bitmask[jgroup];
+
+  if (!force->pair)
+    error->all(FLERR, "Fix {} needs a pair style with a cutoff >= r0 = {} between fluid and "
+               "boundary types (e.g. pair_style hybrid/overlay ... zero), so that the neighbor "
+               "list holds those pairs", style, r0);
+
+  // which types occur in each group; an atom in both groups is an input error
+  const int ntypes = atom->ntypes;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  int *in_fluid = new int[ntypes + 1]();
+  int *in_bound = new int[ntypes + 1]();
+  int nboth = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (mask[i] & groupbit) in_fluid[type[i]] = 1;
+    if (mask[i] & bgroupbit) in_bound[type[i]] = 1;
+    if ((mask[i] & groupbit) && (mask[i] & bgroupbit)) nboth++;
+  }
+  int *all_fluid = new int[ntypes + 1]();
+  int *all_bound = new int[ntypes + 1]();
+  int nboth_all = 0;
+  MPI_Allreduce(in_fluid, all_fluid, ntypes + 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(in_bound, all_bound, ntypes + 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&nboth, &nboth_all, 1, MPI_INT, MPI_SUM, world);
+  if (nboth_all)
+    error->all(FLERR, "Fix {}: {} atoms are in both the fluid group {} and the boundary group {}",
+               style, nboth_all, group->names[igroup], bgroup_id);
+
+  // the fix's neighbor list only holds type pairs the pair style gives a cutoff:
+  // every fluid-boundary type pair must reach r0, or pairs would be missed silently
+  for (int it = 1; it <= ntypes; it++) {
+    for (int jt = 1; jt <= ntypes; jt++) {
+      if (!all_fluid[it] || !all_bound[jt]) continue;
+      const double cutsq = force->pair->cutsq[it][jt];
+      if (cutsq < r0sq) {
+        delete[] in_fluid; delete[] in_bound; delete[] all_fluid; delete[] all_bound;
+        error->all(FLERR, "Fix {} range r0 = {} exceeds the pair cutoff {} between fluid type {} "
+                   "and boundary type {}: give that type pair a cutoff >= r0 (e.g. pair_style "
+                   "hybrid/overlay with zero)", style, r0, std::sqrt(cutsq), it, jt);
+      }
+    }
+  }
+  delete[] in_fluid; delete[] in_bound; delete[] all_fluid; delete[] all_bound;
+
+  neighbor->add_request(this, NeighConst::REQ_FULL);
+}
+
+void FixWallSPHLJ::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallSPHLJ::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+void FixWallSPHLJ::min_setup(int vflag)
+{
+  post_force(vflag);
+}
+
+void FixWallSPHLJ::min_post_force(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallSPHLJ::post_force(int vflag)
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  double *mass = atom->mass;
+  double *rmass = atom->rmass;
+
+  v_init(vflag);
+  for (int k = 0; k < 5; k++) local_acc[k] = 0.0;
+  reduced = 0;
+
+  int ncoincident = 0;
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const double mi = rmass ? rmass[i] : mass[type[i]];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & bgroupbit)) continue;
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      if (rsq >= r0sq) continue;
+      if (rsq == 0.0) {
+        ncoincident++;
+        continue;
+      }
+      const double ratio = r0 / std::sqrt(rsq);
+      const double a1 = std::pow(ratio, p1);
+      const double a2 = std::pow(ratio, p2);
+      const double fpair = mi * D * (a1 - a2) / rsq;    // times r_ik gives the force on i
+      const double fx = delx * fpair, fy = dely * fpair, fz = delz * fpair;
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+
+      local_acc[0] += mi * D * ((a1 - 1.0) / p1 - (a2 - 1.0) / p2);
+      local_acc[1] -= fx;
+      local_acc[2] -= fy;
+      local_acc[3] -= fz;
+      local_acc[4] += 1.0;
+
+      if (evflag) {
+        double v[6] = {delx * fx, dely * fy, delz * fz, delx * fy, delx * fz, dely * fz};
+        v_tally(i, v);
+      }
+    }
+  }
+
+  // per-particle problems are reported once, after the loop, on every rank
+  int ncoincident_all = 0;
+  MPI_Allreduce(&ncoincident, &ncoincident_all, 1, MPI_INT, MPI_SUM, world);
+  if (ncoincident_all)
+    error->all(FLERR, "Fix {}: {} fluid-boundary pairs at zero distance on step {}: the force "
+               "is singular there (overlapping particles in the input?)", style, ncoincident_all,
+               update->ntimestep);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallSPHLJ::compute_scalar()
+{
+  if (!reduced) {
+    MPI_Allreduce(local_acc, global_acc, 5, MPI_DOUBLE, MPI_SUM, world);
+    reduced = 1;
+  }
+  return global_acc[0];
+}
+
+double FixWallSPHLJ::compute_vector(int n)
+{
+  if (!reduced) {
+    MPI_Allreduce(local_acc, global_acc, 5, MPI_DOUBLE, MPI_SUM, world);
+    reduced = 1;
+  }
+  return global_acc[n + 1];
+}

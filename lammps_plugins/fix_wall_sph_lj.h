@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   fix wall/sph/lj: Lennard-Jones-like repulsive boundary particles,
+   eq. (5) of Viccione et al. in the form of Monaghan (1994)
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(wall/sph/lj,FixWallSPHLJ);
+// clang-format on
+#else
+
+#ifndef SEAWALL_FIX_WALL_SPH_LJ_H
+#define SEAWALL_FIX_WALL_SPH_LJ_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixWallSPHLJ : public Fix {
+ public:
+  FixWallSPHLJ(class LAMMPS *, int, char **);
+  ~FixWallSPHLJ() override;
+  int setmask() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+ private:
+  char *bgroup_id;
+  int bgroupbit;
+  double D, p1, p2, r0, r0sq;
+  class NeighList *list;
+
+  double local_acc[5];     // energy, force on boundary (x,y,z), pair count on this rank
+  double global_acc[5];    // the same summed over ranks
+  int reduced;             // 1 if global_acc matches the current local_acc
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,45 @@
+/* ----------------------------------------------------------------------
+   Registration of the seawall fix styles with a LAMMPS host (plugin load
+   or auto-loading from LAMMPS_PLUGIN_PATH). Registration only.
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+
+#include "fix_wall_sph_lj.h"
+#include "fix_wave_paddle.h"
+
+using namespace LAMMPS_NS;
+
+#ifndef SEAWALL_LAMMPS_VERSION
+#define SEAWALL_LAMMPS_VERSION "22 Jul 2025"
+#endif
+
+static void *wave_paddle_creator(void *lmp, int argc, char **argv)
+{
+  return new FixWavePaddle(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
+static void *wall_sph_lj_creator(void *lmp, int argc, char **argv)
+{
+  return new FixWallSPHLJ(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
+  lammpsplugin_t plugin;
+
+  plugin.version = SEAWALL_LAMMPS_VERSION;
+  plugin.style = "fix";
+  plugin.name = "wave/paddle";
+  plugin.info = "seawall: piston wavemaker, damped sinusoid (Viccione et al. eq. 6)";
+  plugin.author = "seawall developers";
+  plugin.creator.v2 = &wave_paddle_creator;
+  plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "wall/sph/lj";
+  plugin.info = "seawall: Lennard-Jones-like repulsive boundary particles (eq. 5, Monaghan 1994)";
+  plugin.creator.v2 = &wall_sph_lj_creator;
+  (*register_plugin)(&plugin, lmp);
+}

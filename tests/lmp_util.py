@@ -1,0 +1,28 @@
+"""Small helpers for tests that drive LAMMPS in-process through the Python module."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from seawall.runtime import open_lammps
+
+
+def new_lammps():
+    return open_lammps(["-log", "none", "-screen", "none", "-nocite"])
+
+
+def positions_by_id(lmp) -> np.ndarray:
+    """Owned atom positions [natoms, 3] sorted by atom id (serial runs)."""
+    ids = np.array(lmp.numpy.extract_atom("id"), copy=True)
+    x = np.array(lmp.numpy.extract_atom("x"), copy=True)
+    return x[np.argsort(ids)]
+
+
+def forces_by_id(lmp) -> np.ndarray:
+    ids = np.array(lmp.numpy.extract_atom("id"), copy=True)
+    f = np.array(lmp.numpy.extract_atom("f"), copy=True)
+    return f[np.argsort(ids)]
+
+
+def sim_time(lmp) -> float:
+    return float(lmp.get_thermo("time"))
