@@ -1,0 +1,164 @@
+"""Pure geometry of a scene: bed, still water, seawall probes, areas, particle counts.
+
+Coordinates (the contract shared with scene.py and inputs/wave.in): LAMMPS 2D, x horizontal
+(paddle at small x, seawall at large x), y vertical, y = 0 the flat bed at the paddle.
+
+    bed            y_b(x) = slope * max(0, x - x_toe)         for x_left <= x <= x_wall
+    seawall face   x = x_wall = x0 + L, from y_b(x_wall) up to y_b(x_wall) + wall_height
+    still water    y_swl = y_b(x_wall) + ds, filling x0 <= x <= x_wall (dry behind the paddle)
+
+All functions take a :class:`seawall.scene.Scene` (only its attributes are read, so this
+module does not import scene.py at run time), return floats or numpy arrays, use SI units
+and need no LAMMPS.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .scene import Scene
+
+__all__ = [
+    "x_wall", "bed_height", "y_swl", "still_water_depth", "probe_heights", "probe_points",
+    "hydrostatic_pressure", "bed_polyline", "fluid_area", "particle_counts",
+    "estimated_particle_count", "dx_for_particle_count",
+]
+
+
+def x_wall(scene: Scene) -> float:
+    """x of the seawall face, x0 + L [m]."""
+    return float(scene.geometry.x0 + scene.geometry.L)
+
+
+def bed_height(scene: Scene, x):
+    """Bed height y_b(x) = slope * max(0, x - x_toe) [m] at x [m] (array in, array out).
+
+    Defined on x_left <= x <= x_wall; x beyond the wall is clipped to the wall (the bed at the
+    seawall toe), so plots that run past the wall stay flat there.
+    """
+    g = scene.geometry
+    x = np.minimum(np.asarray(x, dtype=float), x_wall(scene))
+    return g.slope * np.maximum(0.0, x - g.x_toe)
+
+
+def y_swl(scene: Scene) -> float:
+    """Still-water level y_b(x_wall) + ds [m]."""
+    return float(bed_height(scene, x_wall(scene))) + float(scene.geometry.ds)
+
+
+def still_water_depth(scene: Scene, x):
+    """Still-water depth max(0, y_swl - y_b(x)) [m] at x [m] (array in, array out)."""
+    return np.maximum(0.0, y_swl(scene) - bed_height(scene, x))
+
+
+def probe_heights(scene: Scene) -> np.ndarray:
+    """y of the pressure probes on the seawall face [m], increasing.
+
+    The face from the toe y_t = y_b(x_wall) to the crest y_t + wall_height is cut into
+    n = floor(wall_height / probe_spacing) segments of length probe_spacing and one probe sits
+    at the *middle* of each: y_k = y_t + (k + 1/2) probe_spacing.  Why midpoints: each probe
+    then stands for one segment of wall, so a force is simply sum(p_k) * probe_spacing
+    (midpoint rule), and no probe sits in the toe corner where the kernel support is cut by
+    both the bed and the wall (eq. 8's alpha_cut assumes one straight wall).  A leftover strip
+    shorter than probe_spacing at the crest gets no probe.  All probes lie strictly inside
+    (y_t, y_t + wall_height).
+    """
+    g, spacing = scene.geometry, float(scene.output.probe_spacing)
+    n = max(1, int(math.floor(g.wall_height / spacing + 1e-9)))
+    y_toe = float(bed_height(scene, x_wall(scene)))
+    return y_toe + (np.arange(n) + 0.5) * spacing
+
+
+def probe_points(scene: Scene) -> np.ndarray:
+    """Probe positions on the wall face as an (n, 2) array of (x_wall, y) [m]."""
+    y = probe_heights(scene)
+    return np.column_stack([np.full_like(y, x_wall(scene)), y])
+
+
+def hydrostatic_pressure(scene: Scene, y):
+    """Hydrostatic gauge pressure rho0 g max(0, y_swl - y) [Pa] at height y [m] (Fig. 7 line)."""
+    f = scene.fluid
+    return f.rho0 * f.g * np.maximum(0.0, y_swl(scene) - np.asarray(y, dtype=float))
+
+
+def bed_polyline(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
+    """The bed from x_left to the seawall toe as polyline vertices (x, y) [m], for plotting.
+
+    Vertices: (x_left, 0), (x_toe, 0), (x_wall, y_b(x_wall)), with a repeated x dropped
+    (x_toe == x_left or x_toe == x_wall).  The wall face itself is not included.
+    """
+    g = scene.geometry
+    xs = [float(g.x_left), float(g.x_toe), x_wall(scene)]
+    keep = [xs[0]] + [x for prev, x in zip(xs, xs[1:]) if x > prev]
+    x = np.array(keep)
+    return x, bed_height(scene, x)
+
+
+def fluid_area(scene: Scene) -> float:
+    """Still-water area between the paddle rest position x0 and the seawall, below y_swl [m^2]
+    (2D, per unit depth).  Exact for the piecewise-linear bed:
+    y_swl L - slope [(x_wall - x_toe)^2 - (max(x0, x_toe) - x_toe)^2] / 2.
+    """
+    g = scene.geometry
+    xw = x_wall(scene)
+    a = max(g.x0, g.x_toe)
+    bed_integral = 0.5 * g.slope * ((xw - g.x_toe) ** 2 - (a - g.x_toe) ** 2) if xw > a else 0.0
+    return y_swl(scene) * g.L - bed_integral
+
+
+def _boundary_length(scene: Scene) -> dict[str, float]:
+    """Lengths [m] of the solid boundaries carrying one layer of boundary particles."""
+    g = scene.geometry
+    x, y = bed_polyline(scene)
+    bed = float(np.sum(np.hypot(np.diff(x), np.diff(y))))
+    paddle_foot = float(bed_height(scene, g.x0))
+    return {
+        "bed": bed,
+        "seawall": float(g.wall_height),
+        "paddle": float(g.paddle_height) - paddle_foot,
+        "left_wall": float(g.paddle_height),
+    }
+
+
+def particle_counts(scene: Scene, dx: float | None = None) -> dict[str, int]:
+    """Estimated particle numbers at spacing dx [m] (default the scene's), per kind and total.
+
+    fluid = fluid_area / dx^2 (square lattice); each solid carries one layer of boundary
+    particles at spacing_over_dx * dx: the bed (x_left .. x_wall, along the slope), the seawall
+    face (wall_height), the paddle column (bed at x0 .. paddle_height) and the left end wall
+    (0 .. paddle_height).  The lid is a reflecting wall (no particles).  This is an estimate
+    for choosing dx; inputs/wave.in builds the actual particles.
+    """
+    dx = float(scene.resolution.dx if dx is None else dx)
+    spacing = scene.walls.spacing_over_dx * dx
+    out = {"fluid": int(round(fluid_area(scene) / dx**2))}
+    for kind, length in _boundary_length(scene).items():
+        out[kind] = int(round(length / spacing)) + 1
+    out["total"] = sum(out.values())
+    return out
+
+
+def estimated_particle_count(scene: Scene, dx: float | None = None) -> int:
+    """Estimated total particles (fluid + boundary) at spacing dx [m]; see particle_counts."""
+    return particle_counts(scene, dx)["total"]
+
+
+def dx_for_particle_count(scene: Scene, n: float, *, include_boundary: bool = False) -> float:
+    """The spacing dx [m] that gives about n fluid particles: sqrt(fluid_area / n).
+
+    With include_boundary=True, dx is chosen so the *total* (fluid + boundary, as in
+    particle_counts) is about n: the positive root of area u^2 + (B / s) u = n, u = 1 / dx,
+    B the total boundary length and s = spacing_over_dx.
+    """
+    if n <= 0:
+        raise ValueError(f"particle count n must be > 0, got {n}")
+    a = fluid_area(scene)
+    if not include_boundary:
+        return math.sqrt(a / n)
+    b = sum(_boundary_length(scene).values()) / scene.walls.spacing_over_dx
+    u = (-b + math.sqrt(b * b + 4.0 * a * n)) / (2.0 * a)
+    return 1.0 / u
