@@ -1,0 +1,45 @@
+"""Shared fixtures: the project's scene files (no LAMMPS needed)."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import pytest
+
+from seawall.scene import Scene, load_scene, scene_from_dict
+
+SCENES = Path(__file__).resolve().parents[1] / "inputs" / "scenes"
+
+
+@pytest.fixture(scope="session")
+def paper_scene() -> Scene:
+    """inputs/scenes/seawall_paper.toml, loaded and validated."""
+    return load_scene(SCENES / "seawall_paper.toml")
+
+
+@pytest.fixture(scope="session")
+def tank_scene() -> Scene:
+    """inputs/scenes/tank_hydrostatic.toml (no paddle, flat bed)."""
+    return load_scene(SCENES / "tank_hydrostatic.toml")
+
+
+@pytest.fixture
+def paper_dict(paper_scene) -> dict:
+    """A fresh, mutable nested dict of the paper scene (Scene.to_dict)."""
+    return copy.deepcopy(paper_scene.to_dict())
+
+
+@pytest.fixture
+def paper_with(paper_dict):
+    """paper_with({"resolution.dx": 0.05, ...}) -> Scene: the paper scene with dotted keys
+    set in its dict, built by scene_from_dict (so it validates; raises SceneError)."""
+
+    def build(changes: dict) -> Scene:
+        d = copy.deepcopy(paper_dict)
+        for key, value in changes.items():
+            sec, _, k = key.partition(".")
+            d.setdefault(sec, {})[k] = value
+        return scene_from_dict(d)
+
+    return build
