@@ -76,19 +76,19 @@ def run_lammps(*, input: Path | str, cwd: Path | str, np: int = 1,
     start = time.perf_counter()
     out = open(cwd / stdout_file, "w") if stdout_file else None
     try:
-        proc = subprocess.Popen(cmd, cwd=cwd, env=lammps_env(), stdout=subprocess.PIPE,
-                                stderr=subprocess.STDOUT, text=True, bufsize=1)
-        assert proc.stdout is not None
-        deadline = None if timeout is None else start + timeout
-        for line in proc.stdout:
-            if out:
-                out.write(line)
-            if on_line:
-                on_line(line)
-            if deadline is not None and time.perf_counter() > deadline:
-                proc.kill()
-                break
-        returncode = proc.wait()
+        with subprocess.Popen(cmd, cwd=cwd, env=lammps_env(), stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, bufsize=1) as proc:
+            assert proc.stdout is not None
+            deadline = None if timeout is None else start + timeout
+            for line in proc.stdout:
+                if out:
+                    out.write(line)
+                if on_line:
+                    on_line(line)
+                if deadline is not None and time.perf_counter() > deadline:
+                    proc.kill()
+                    break
+            returncode = proc.wait()
     finally:
         if out:
             out.close()
@@ -101,3 +101,25 @@ def run_lammps(*, input: Path | str, cwd: Path | str, np: int = 1,
                           f"--- last lines of {log} ---\n{log_tail}",
                           returncode=returncode, log_tail=log_tail, command=cmd)
     return LammpsRun(command=cmd, cwd=cwd, log=cwd / log, wall_time=elapsed)
+
+
+def parse_thermo(text: str) -> list[dict[str, list[float]]]:
+    """Thermo blocks of a LAMMPS log: one {column: values} dict per `run` (header `Step ...`)."""
+    blocks: list[dict[str, list[float]]] = []
+    columns: list[str] | None = None
+    for line in text.splitlines():
+        words = line.split()
+        if words[:1] == ["Step"]:
+            columns = words
+            blocks.append({c: [] for c in columns})
+        elif columns is not None:
+            if line.startswith("Loop time") or line.startswith("ERROR") or len(words) != len(columns):
+                columns = None if not line.startswith("WARNING") else columns
+                continue
+            try:
+                values = [float(w) for w in words]
+            except ValueError:
+                continue
+            for c, v in zip(columns, values):
+                blocks[-1][c].append(v)
+    return blocks
