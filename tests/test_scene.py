@@ -43,7 +43,7 @@ def test_paper_derived_numbers(paper_scene):
     h = 1.3 * dx
     assert d["h"] == pytest.approx(h, rel=1e-12)
     assert d["cutoff"] == pytest.approx(2.0 * h, rel=1e-12)
-    assert d["dt"] == pytest.approx(0.25 * h / (150.0 + 15.0), rel=1e-12)
+    assert d["dt"] == pytest.approx(0.1 * h / (150.0 + 15.0), rel=1e-12)
     assert d["mass"] == pytest.approx(1000.0 * dx * dx, rel=1e-12)
     assert d["B"] == pytest.approx(150.0**2 * 1000.0 / 7.0, rel=1e-12)
     assert d["D"] == pytest.approx(5.0 * 9.81 * 4.0, rel=1e-12)
@@ -116,7 +116,7 @@ def test_c0_override_wins_and_mach_is_derived(paper_scene):
     s = paper_scene.replace(c0=300.0)
     d = derived(s)
     assert d["c0"] == 300.0 and d["mach"] == pytest.approx(0.05)
-    assert d["dt"] == pytest.approx(physics.cfl_time_step(d["h"], 300.0, 15.0, 0.25))
+    assert d["dt"] == pytest.approx(physics.cfl_time_step(d["h"], 300.0, 15.0, 0.1))
 
 
 def test_D_override(paper_scene):

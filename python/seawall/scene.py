@@ -201,7 +201,7 @@ class Time:
     """
 
     t_end: float = _num("s", "simulated time")
-    cfl: float = _num("-", "CFL number", 0.25)
+    cfl: float = _num("-", "CFL number", 0.1)
 
     def __post_init__(self):
         _coerce(self)
