@@ -63,9 +63,14 @@ def lucy(r, support: float, dim: int = 2):
     """Lucy kernel W(r) with support radius `support` (LAMMPS' pair coefficient h) [1/m^dim]."""
     norm = lucy_norm(support, dim)
     s = np.abs(np.asarray(r, dtype=float)) / support
-    inside = s < 1.0
-    one_minus = np.where(inside, 1.0 - s, 0.0)
-    return norm * (1.0 + 3.0 * s) * one_minus ** 3
+    t = np.maximum(1.0 - s, 0.0)  # 0 outside the support
+    w = t * t
+    w *= t
+    s *= 3.0
+    s += 1.0
+    w *= s
+    w *= norm
+    return w
 
 
 def lucy_dr(r, support: float, dim: int = 2):

@@ -1,0 +1,898 @@
+"""Wall pressures from the near-wall LAMMPS dump: the paper's eq. (8) and a Shepard estimator.
+
+The near-wall dump (``dump.wall.lammpstrj``, optionally ``.gz``) holds the fluid atoms in a
+band x >= x_wall - probe_band.  That group is dynamic, so the number of atoms changes from
+frame to frame, which the MDAnalysis LAMMPSDUMP reader refuses ("Number of atoms in
+trajectory changed"); it also shifts every frame so that the box's lower corner is at the
+origin and reads float32.  :class:`LammpsDump` is therefore our own reader: it indexes the
+frames once, reads only the columns asked for, parses many frames per call to
+``numpy.loadtxt`` and presents the small trajectory interface that
+:class:`MDAnalysis.analysis.base.AnalysisBase` iterates over.  :class:`WallPressure` is an
+AnalysisBase subclass over that reader; it also accepts an MDAnalysis Universe of a dump with
+a constant atom count (the box lower bounds are then parsed from the dump and added back).
+
+Per frame and probe j at (x_wall, y_j), with p_k = tait_pressure(rho_k) (eq. 4),
+V_k = m / rho_k and W_jk = W(|r_j - r_k|, h) (Lucy with support 2h by default, the run's
+kernel; or the eq. (2) cubic spline):
+
+* kernel sum            S_j = sum_k V_k W_jk                         [1]
+* alpha_cut estimator   p_alpha = alpha_cut sum_k p_k V_k W_jk       [Pa], eq. (8)
+* Shepard estimator     p_shepard = sum_k p_k V_k W_jk / S_j          [Pa]
+
+Eq. (8) as printed (sum_k p_k alpha_cut W) lacks the particle volume V_k = m/rho_k without
+which it has units of Pa/m^2; it is the SPH interpolant eq. (1) of p, so V_k is kept here.
+
+A probe is *valid* (wet) when S_j >= wet_threshold and it has at least one neighbour.  A wall
+probe sees at most half a support, and the layer between the wall and the first fluid column
+(dx from the wall) is empty, so deep in still water S_j is well below 1/2: about 0.254 for
+Lucy with h = 1.3 dx (:func:`still_water_wall_kernel_sum` computes it for any kernel, h, dx;
+dx = sqrt(mass / rho0) in 2D).  At the free surface it falls to about half of that (0.128),
+and to 0.19 half a particle spacing below it.  The default 0.2 is about 0.8 of the submerged
+value at h = 1.3 dx: it keeps every probe whose support is essentially full and drops the top
+~dx/2 of the water column (where p < rho0 g dx anyway) together with the spray, thin films
+and droplets that touch a probe above the surface, where a Shepard ratio of a handful of
+particles is noise.  The threshold must lie below the submerged value, else every probe is
+dry: WallPressure refuses such a threshold (for the default: h < 1.08 dx with Lucy,
+h < 1.15 dx with the cubic spline).
+Invalid probes carry NaN in the pressure arrays; the force and moment integrals take them
+as p = 0 (dry).
+
+The alpha_cut estimator is biased at the wall by alpha_cut * S - 1 in still water: with
+alpha_cut = 2 and the submerged kernel sum above, -49 % for Lucy at h = 1.3 dx (the paper's
+factor 2 assumes the fluid fills the half support right up to the probe).  The Shepard
+estimator has no such bias (1e-4 relative on a hydrostatic lattice).
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+import logging
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+from MDAnalysis.analysis.base import AnalysisBase
+from MDAnalysis.analysis.results import ResultsGroup
+
+from .kernels import check_kernel_name, kernel_w, support_radius
+from .paddle import paddle_position
+from .physics import STANDARD_GRAVITY, tait_pressure
+
+log = logging.getLogger(__name__)
+
+WALL_DUMP = "dump.wall.lammpstrj"
+SNAP_DUMP = "dump.snap.lammpstrj"
+PADDLE_DAT = "paddle.dat"
+RUN_JSON = "run.json"
+RESULTS_H5 = "results.h5"
+
+FLUID, BOUNDARY, PADDLE = 1, 2, 3
+
+_KEY = b"ITEM: TIMESTEP"
+_CHUNK = 1 << 24
+
+
+# --------------------------------------------------------------------------------------------
+# The dump reader
+# --------------------------------------------------------------------------------------------
+
+class DumpFrame:
+    """One frame of a LAMMPS text dump: the time-step object the analysis iterates over.
+
+    Attributes: ``frame`` (index in the file), ``step`` (LAMMPS step), ``time`` (step * dt, s),
+    ``n_atoms``, ``box_lo``/``box_hi`` (the dump's box bounds, m) and ``data``: column name ->
+    float64 array in file order, unshifted (the coordinates are exactly what LAMMPS wrote).
+    """
+
+    __slots__ = ("frame", "step", "time", "n_atoms", "box_lo", "box_hi", "data")
+
+    def __init__(self, frame, step, time, box_lo, box_hi, data, n_atoms):
+        self.frame = frame
+        self.step = step
+        self.time = time
+        self.box_lo = box_lo
+        self.box_hi = box_hi
+        self.data = data
+        self.n_atoms = n_atoms
+
+    def __getitem__(self, name):
+        return self.data[name]
+
+    def __repr__(self):
+        return f"<DumpFrame {self.frame} step={self.step} n_atoms={self.n_atoms}>"
+
+
+def _open_binary(path: Path):
+    with open(path, "rb") as fh:
+        magic = fh.read(2)
+    if magic == b"\x1f\x8b":
+        return gzip.open(path, "rb")
+    return open(path, "rb")
+
+
+def _read(fh, n: int) -> bytes:
+    """fh.read(n), but keep what a cut-off gzip stream yields before it ends (EOFError)."""
+    parts, left = [], n
+    read1 = getattr(fh, "read1", fh.read)  # read() would drop the bytes before the error
+    while left > 0:
+        try:
+            part = read1(min(left, 1 << 20))
+        except EOFError:  # "Compressed file ended before the end-of-stream marker"
+            break
+        if not part:
+            break
+        parts.append(part)
+        left -= len(part)
+    return b"".join(parts)
+
+
+def _parse_header(buf: bytes, start: int):
+    """Parse the frame header at buf[start:].  None if buf ends inside it.
+
+    Returns (step, n_atoms, lo[3], hi[3], columns, end) with end the offset of the first atom
+    line.  Raises ValueError for a complete but malformed header.
+    """
+    lines = []
+    p = start
+    while True:
+        q = buf.find(b"\n", p)
+        if q < 0:
+            return None
+        line = buf[p:q].strip()
+        lines.append(line)
+        p = q + 1
+        if line.startswith(b"ITEM: ATOMS"):
+            break
+        if len(lines) > 16:
+            raise ValueError("no 'ITEM: ATOMS' line within 16 lines of 'ITEM: TIMESTEP'")
+    step = n_atoms = columns = None
+    lo, hi = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
+    i = 0
+    while i < len(lines):
+        item = lines[i]
+        if item == b"ITEM: TIMESTEP":
+            step = int(lines[i + 1])
+            i += 2
+        elif item == b"ITEM: NUMBER OF ATOMS":
+            n_atoms = int(lines[i + 1])
+            i += 2
+        elif item.startswith(b"ITEM: BOX BOUNDS"):
+            for d in range(3):
+                fields = lines[i + 1 + d].split()
+                lo[d], hi[d] = float(fields[0]), float(fields[1])
+            i += 4
+        elif item.startswith(b"ITEM: ATOMS"):
+            columns = tuple(c.decode() for c in item.split()[2:])
+            i += 1
+        else:
+            raise ValueError(f"unexpected header line {item[:60]!r}")
+    if step is None or n_atoms is None or columns is None or n_atoms < 0:
+        raise ValueError("header lacks TIMESTEP, NUMBER OF ATOMS or ATOMS")
+    return step, n_atoms, lo, hi, columns, p
+
+
+class _DumpSlice:
+    """The frames trajectory[sel] of a :class:`LammpsDump`: sized, lazily iterable."""
+
+    def __init__(self, reader, indices):
+        self._reader = reader
+        self._indices = np.asarray(indices, dtype=np.int64)
+
+    def __len__(self):
+        return len(self._indices)
+
+    def __iter__(self):
+        return self._reader._iter_frames(self._indices)
+
+
+class LammpsDump:
+    """Reader of a LAMMPS text dump (plain or gzip) with a varying number of atoms per frame.
+
+    Parameters
+    ----------
+    path : dump file (``.gz`` detected by its magic bytes).
+    dt : time step [s]; frame time = step * dt.
+    columns : the dump columns to parse (default type, x, y, c_rho); others are skipped.
+    batch_atoms : about how many atom lines one ``numpy.loadtxt`` call parses.
+
+    A last frame cut short (a run stopped while writing) is dropped; ``truncated`` is then
+    True and ``warnings`` says what was lost.  Every earlier frame stays readable.  A damaged
+    frame before the last one raises ValueError when it is read.
+    """
+
+    transformations = ()  # what AnalysisBase looks at before a parallel run
+
+    def __init__(self, path, dt: float = 1.0, columns=("type", "x", "y", "c_rho"),
+                 batch_atoms: int = 400_000):
+        self.filename = Path(path)
+        if not self.filename.is_file():
+            raise FileNotFoundError(f"dump file not found: {self.filename}")
+        if not (float(dt) > 0 and math.isfinite(dt)):
+            raise ValueError(f"dt must be a finite time step > 0 s, got {dt!r}")
+        self.dt = float(dt)
+        self.batch_atoms = int(batch_atoms)
+        self.warnings: list[str] = []
+        self.truncated = False
+        self._fh = None
+        self._index()
+        self.set_columns(columns)
+
+    # -- indexing ------------------------------------------------------------------------
+    def _index(self):
+        recs = []
+        with _open_binary(self.filename) as fh:
+            buf, base, i, eof = b"", 0, 0, False
+            while True:
+                j = buf.find(_KEY, i)
+                if j >= 0:
+                    try:
+                        hdr = _parse_header(buf, j)
+                    except (ValueError, IndexError) as exc:
+                        hdr = exc
+                    if hdr is None and not eof:
+                        base += j
+                        buf, i = buf[j:], 0
+                        chunk = _read(fh, _CHUNK)
+                        eof = not chunk
+                        buf += chunk
+                        continue
+                    if hdr is None:  # the file ends inside this header
+                        self._truncate(f"frame {len(recs)} (header at byte {base + j}) is "
+                                       f"incomplete at the end of the file and was dropped")
+                        buf = buf[:j]  # the previous frame ends where this header starts
+                        break
+                    if isinstance(hdr, Exception):
+                        raise ValueError(f"{self.filename}: malformed frame header at byte "
+                                         f"{base + j}: {hdr}") from hdr
+                    step, n, lo, hi, cols, end = hdr
+                    recs.append((base + j, base + end, step, n, lo, hi, cols))
+                    i = end
+                    continue
+                if eof:
+                    break
+                keep = max(i, len(buf) - len(_KEY) + 1)
+                base += keep
+                buf, i = buf[keep:], 0
+                chunk = _read(fh, _CHUNK)
+                eof = not chunk
+                buf += chunk
+            file_end = base + len(buf)
+        if recs and len({r[6] for r in recs}) != 1:
+            raise ValueError(f"{self.filename}: the ATOMS columns change between frames")
+        self.file_columns = recs[0][6] if recs else ()
+        self._offsets = np.array([r[0] for r in recs], dtype=np.int64)
+        self._atoms_offsets = np.array([r[1] for r in recs], dtype=np.int64)
+        self._ends = np.append(self._offsets[1:], file_end).astype(np.int64)
+        self.steps = np.array([r[2] for r in recs], dtype=np.int64)
+        self.n_atoms = np.array([r[3] for r in recs], dtype=np.int64)
+        self.box_lo = np.array([r[4] for r in recs], dtype=float).reshape(-1, 3)
+        self.box_hi = np.array([r[5] for r in recs], dtype=float).reshape(-1, 3)
+        if recs and not self._frame_complete(len(recs) - 1):
+            k = len(recs) - 1
+            self._truncate(f"frame {k} (step {self.steps[k]}) has fewer than its "
+                           f"{self.n_atoms[k]} atom lines at the end of the file and was dropped")
+            for name in ("_offsets", "_atoms_offsets", "_ends", "steps", "n_atoms",
+                         "box_lo", "box_hi"):
+                setattr(self, name, getattr(self, name)[:k])
+
+    def _truncate(self, message):
+        self.truncated = True
+        msg = f"{self.filename.name}: truncated dump: {message}"
+        self.warnings.append(msg)
+        log.warning(msg)
+
+    def _frame_complete(self, k) -> bool:
+        block = self._read_block(k)
+        n = int(self.n_atoms[k])
+        if n == 0:
+            return block.strip() == b""
+        if block.count(b"\n") != n or not block.endswith(b"\n"):
+            return False
+        last = block[block.rfind(b"\n", 0, len(block) - 1) + 1:]
+        return len(last.split()) == len(self.file_columns)
+
+    # -- columns and raw access ----------------------------------------------------------
+    def set_columns(self, columns):
+        columns = tuple(columns)
+        missing = [c for c in columns if c not in self.file_columns]
+        if missing and len(self):
+            raise ValueError(f"{self.filename}: dump lacks columns {missing}; it has "
+                             f"{list(self.file_columns)}")
+        self.columns = columns
+        self._usecols = tuple(self.file_columns.index(c) for c in columns) if len(self) else ()
+
+    def _file(self):
+        if self._fh is None:
+            self._fh = _open_binary(self.filename)
+        return self._fh
+
+    def _read_block(self, k) -> bytes:
+        fh = self._file()
+        start, end = int(self._atoms_offsets[k]), int(self._ends[k])
+        fh.seek(start)
+        return _read(fh, end - start)
+
+    def close(self):
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # pragma: no cover - interpreter shutdown
+            pass
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_fh"] = None
+        return state
+
+    # -- trajectory interface ------------------------------------------------------------
+    @property
+    def n_frames(self) -> int:
+        return len(self._offsets)
+
+    def __len__(self):
+        return self.n_frames
+
+    @property
+    def times(self):
+        """Frame times step * dt [s]."""
+        return self.steps * self.dt
+
+    def check_slice_indices(self, start, stop, step):
+        for name, v in (("start", start), ("stop", stop), ("step", step)):
+            if v is not None and not isinstance(v, (int, np.integer)):
+                raise TypeError(f"{name} must be an integer or None, got {v!r}")
+        if step is not None and step <= 0:
+            raise ValueError(f"step must be a positive integer, got {step}")
+        return slice(start, stop, step).indices(self.n_frames)
+
+    def __getitem__(self, sel):
+        if isinstance(sel, (int, np.integer)):
+            k = int(sel)
+            if k < 0:
+                k += self.n_frames
+            if not 0 <= k < self.n_frames:
+                raise IndexError(f"frame {sel} out of range (n_frames = {self.n_frames})")
+            return next(self._iter_frames(np.array([k])))
+        if isinstance(sel, slice):
+            return _DumpSlice(self, np.arange(*self.check_slice_indices(sel.start, sel.stop,
+                                                                        sel.step)))
+        sel = np.asarray(sel)
+        if sel.dtype == bool:
+            if sel.shape != (self.n_frames,):
+                raise IndexError("boolean frame mask must have one entry per frame")
+            sel = np.flatnonzero(sel)
+        sel = sel.astype(np.int64)
+        sel = np.where(sel < 0, sel + self.n_frames, sel)
+        if np.any((sel < 0) | (sel >= self.n_frames)):
+            raise IndexError(f"frame index out of range (n_frames = {self.n_frames})")
+        return _DumpSlice(self, sel)
+
+    def __iter__(self):
+        return self._iter_frames(np.arange(self.n_frames))
+
+    def _iter_frames(self, indices):
+        """Yield DumpFrames for `indices`, parsing up to batch_atoms lines per loadtxt call."""
+        pos = 0
+        total = len(indices)
+        while pos < total:
+            stop = pos + 1
+            acc = int(self.n_atoms[indices[pos]])
+            while stop < total and acc + self.n_atoms[indices[stop]] <= self.batch_atoms:
+                acc += int(self.n_atoms[indices[stop]])
+                stop += 1
+            batch = indices[pos:stop]
+            yield from self._parse_batch(batch)
+            pos = stop
+
+    def _parse_batch(self, batch):
+        fh = self._file()
+        blocks = []
+        k = 0
+        while k < len(batch):  # one read per run of consecutive frames
+            m = k
+            while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
+                m += 1
+            start = int(self._atoms_offsets[batch[k]])
+            fh.seek(start)
+            raw = _read(fh, int(self._ends[batch[m]]) - start)
+            for f in batch[k:m + 1]:
+                a = int(self._atoms_offsets[f]) - start
+                b = int(self._ends[f]) - start
+                block = raw[a:b]
+                n_lines = block.count(b"\n")
+                if n_lines != self.n_atoms[f]:
+                    raise ValueError(f"{self.filename}: frame {f} (step {self.steps[f]}) has "
+                                     f"{n_lines} atom lines, header says {self.n_atoms[f]}")
+                blocks.append(block)
+            k = m + 1
+        counts = self.n_atoms[batch]
+        ncols = len(self.columns)
+        if counts.sum() == 0 or ncols == 0:
+            table = np.empty((int(counts.sum()), ncols))
+        else:
+            table = np.loadtxt(io.BytesIO(b"".join(blocks)), usecols=self._usecols,
+                               ndmin=2, dtype=float, comments=None)
+        bounds = np.concatenate([[0], np.cumsum(counts)])
+        for n, f in enumerate(batch):
+            rows = table[bounds[n]:bounds[n + 1]]
+            data = {c: rows[:, i] for i, c in enumerate(self.columns)}
+            yield DumpFrame(int(f), int(self.steps[f]), float(self.steps[f] * self.dt),
+                            self.box_lo[f], self.box_hi[f], data, int(counts[n]))
+
+
+def find_dump(run_dir, name: str):
+    """`name` or `name`.gz in run_dir, or None."""
+    run_dir = Path(run_dir)
+    for candidate in (run_dir / name, run_dir / (name + ".gz")):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+# --------------------------------------------------------------------------------------------
+# The analysis
+# --------------------------------------------------------------------------------------------
+
+def _positive(name, value, unit):
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number > 0 {unit}, got {value!r}") from None
+    if not (v > 0 and math.isfinite(v)):
+        raise ValueError(f"{name} must be finite and > 0 {unit}, got {value!r}")
+    return v
+
+
+def _finite(name, value, unit):
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a finite number [{unit}], got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be a finite number [{unit}], got {value!r}")
+    return v
+
+
+def _is_universe(obj) -> bool:
+    try:
+        from MDAnalysis import Universe
+    except ImportError:  # pragma: no cover
+        return False
+    return isinstance(obj, Universe)
+
+
+def still_water_wall_kernel_sum(kernel: str, h: float, dx: float, n_offsets: int = 16) -> float:
+    """Kernel sum S = sum V W at a wall probe under still water on the run's square lattice.
+
+    Fluid columns at x_wall - dx, x_wall - 2 dx, ... and rows every dx, V = dx^2; S depends
+    slightly on the probe's height relative to the rows, so it is averaged over `n_offsets`
+    offsets.  1/S is the alpha_cut that would make eq. (8) unbiased at the wall.
+    """
+    h = _positive("h", h, "m")
+    dx = _positive("dx", dx, "m")
+    R = support_radius(h)
+    n = int(math.ceil(R / dx)) + 1
+    cols = dx * np.arange(1, n + 1)
+    rows = dx * np.arange(-n, n + 1)
+    total = 0.0
+    for s in (np.arange(n_offsets) + 0.5) / n_offsets:
+        xx, yy = np.meshgrid(cols, rows + s * dx)
+        total += float(np.sum(kernel_w(kernel, np.hypot(xx, yy), h, 2))) * dx * dx
+    return total / n_offsets
+
+
+class WallPressure(AnalysisBase):
+    """Pressure on the wall x = x_wall at probe heights, per dump frame (module docstring).
+
+    Parameters (SI units)
+    ----------
+    dump : path of the near-wall dump, a :class:`LammpsDump`, or an MDAnalysis Universe of a
+        LAMMPS dump with a constant atom count read with ``additional_columns=['c_rho']``.
+    x_wall : x of the wall face [m]; probes sit at (x_wall, probe_y).
+    probe_y : probe heights [m], strictly increasing, at least one.
+    rho0 [kg/m^3], c0 [m/s], gamma [1, 1 <= gamma <= 15]: Tait EOS (physics.tait_pressure).
+    h : smoothing length [m]; both kernels have support 2h (LAMMPS cutoff).
+    mass : particle mass [kg per m of depth in 2D].
+    dt : time step [s]; frame time = step * dt.
+    kernel : 'lucy' (the run's, default) or 'cubic' (eq. 2).
+    alpha_cut : eq. (8) factor, 1 <= alpha_cut <= 4; 2 (default) compensates a support cut
+        in half by a straight wall.
+    g : gravity [m/s^2], 0 <= g < 100; only for the hydrostatic reference.
+    wet_threshold : kernel sum below which a probe is dry, 0 < wet_threshold < 1 (0.2).
+    y_swl : still-water level [m] for the hydrostatic reference (None: reference is NaN).
+    y_wall_toe : moment arm origin [m] (default: the lowest probe).
+    fluid_type : LAMMPS atom type of the fluid (1); other types in the dump are ignored.
+        None reads no type column (trust the dump to hold fluid only; ~10% faster).
+    flush_atoms : near-wall particles gathered before one vectorised evaluation (memory).
+    """
+
+    # Frames are independent: run(backend="multiprocessing", n_workers=2) splits them across
+    # processes (each reopens the dump) and _get_aggregator stacks the per-frame arrays.
+    _analysis_algorithm_is_parallelizable = True
+
+    @classmethod
+    def get_supported_backends(cls):
+        return ("serial", "multiprocessing", "dask")
+
+    def _get_aggregator(self):
+        stack = {name: ResultsGroup.ndarray_hstack for name in ("step", "n_particles")}
+        stack.update({name: ResultsGroup.ndarray_vstack
+                      for name in ("kernel_sum", "n_neighbours", "sum_pvw")})
+        return ResultsGroup(lookup=stack)
+
+    def _compute(self, indexed_frames, verbose=None, *, progressbar_kwargs=None):
+        super()._compute(indexed_frames, verbose=verbose, progressbar_kwargs=progressbar_kwargs)
+        self._flush()  # the frames still pending when this part of the trajectory ends
+        return self
+
+    def __init__(self, dump, x_wall, probe_y, *, rho0, c0, h, mass, dt, gamma=7.0,
+                 kernel="lucy", alpha_cut=2.0, g=STANDARD_GRAVITY, wet_threshold=0.2,
+                 y_swl=None, y_wall_toe=None, fluid_type=FLUID, flush_atoms=200_000,
+                 verbose=False):
+        self.flush_atoms = int(flush_atoms)
+        self.x_wall = _finite("x_wall", x_wall, "m")
+        probe_y = np.asarray(probe_y, dtype=float)
+        if probe_y.ndim != 1 or probe_y.size < 1:
+            raise ValueError("probe_y must be a 1-D sequence of at least one height [m]")
+        if not np.all(np.isfinite(probe_y)):
+            raise ValueError("probe_y must hold finite heights [m]")
+        if probe_y.size > 1 and not np.all(np.diff(probe_y) > 0):
+            raise ValueError("probe_y must be strictly increasing [m]")
+        self.probe_y = probe_y
+        self.rho0 = _positive("rho0", rho0, "kg/m^3")
+        self.c0 = _positive("c0", c0, "m/s")
+        self.gamma = _finite("gamma", gamma, "1")
+        if not 1.0 <= self.gamma <= 15.0:
+            raise ValueError(f"gamma must lie in [1, 15], got {gamma!r}")
+        self.h = _positive("h", h, "m")
+        self.support = support_radius(self.h)
+        self.mass = _positive("mass", mass, "kg/m")
+        self.dt = _positive("dt", dt, "s")
+        try:
+            self.kernel = check_kernel_name(kernel)
+        except ValueError:
+            raise ValueError(f"kernel must be 'lucy' or 'cubic', got {kernel!r}") from None
+        self.alpha_cut = _finite("alpha_cut", alpha_cut, "1")
+        if not 1.0 <= self.alpha_cut <= 4.0:
+            raise ValueError(f"alpha_cut must lie in [1, 4] (2 = half support), got {alpha_cut!r}")
+        self.g = _finite("g", g, "m/s^2")
+        if not 0.0 <= self.g < 100.0:
+            raise ValueError(f"g must lie in [0, 100) m/s^2, got {g!r}")
+        self.wet_threshold = _finite("wet_threshold", wet_threshold, "1")
+        if not 0.0 < self.wet_threshold < 1.0:
+            raise ValueError(f"wet_threshold must lie in (0, 1), got {wet_threshold!r}")
+        self.dx = math.sqrt(self.mass / self.rho0)  # 2D: m = rho0 dx^2 per unit depth
+        self.still_water_kernel_sum = still_water_wall_kernel_sum(self.kernel, self.h, self.dx)
+        if self.wet_threshold >= self.still_water_kernel_sum:
+            raise ValueError(
+                f"wet_threshold must lie in (0, {self.still_water_kernel_sum:.3f}): a wall probe "
+                f"under still water has kernel sum {self.still_water_kernel_sum:.3f} for "
+                f"kernel={self.kernel!r}, h/dx = {self.h / self.dx:.3g}, so {wet_threshold!r} "
+                f"would mark every probe dry (try about 0.8 x that value)")
+        self.y_swl = None if y_swl is None else _finite("y_swl", y_swl, "m")
+        self.y_wall_toe = (float(probe_y[0]) if y_wall_toe is None
+                           else _finite("y_wall_toe", y_wall_toe, "m"))
+        if fluid_type is not None and (not isinstance(fluid_type, (int, np.integer))
+                                       or fluid_type < 1):
+            raise ValueError(f"fluid_type must be a positive LAMMPS atom type or None, "
+                             f"got {fluid_type!r}")
+        self.fluid_type = fluid_type
+
+        self._universe = None
+        columns = ("x", "y", "c_rho") if fluid_type is None else ("type", "x", "y", "c_rho")
+        if isinstance(dump, (str, os.PathLike)):
+            trajectory = LammpsDump(dump, dt=self.dt, columns=columns)
+        elif isinstance(dump, LammpsDump):
+            trajectory = dump
+            trajectory.set_columns(columns)
+        elif _is_universe(dump):
+            trajectory = self._setup_universe(dump)
+        else:
+            raise ValueError(f"dump must be a dump file path, a LammpsDump or an MDAnalysis "
+                             f"Universe, got {type(dump).__name__}")
+        super().__init__(trajectory, verbose=verbose)
+
+    def _setup_universe(self, u):
+        traj = u.trajectory
+        filename = getattr(traj, "filename", None)
+        if type(traj).__name__ != "DumpReader" or filename is None:
+            raise ValueError("dump Universe must come from a LAMMPS dump (format='LAMMPSDUMP')")
+        if "c_rho" not in traj.ts.data:
+            raise ValueError("dump Universe must be read with additional_columns=['c_rho']")
+        # MDAnalysis moves each frame's box lower corner to the origin: take the bounds from
+        # the file and add them back in _single_frame.
+        index = LammpsDump(filename, dt=self.dt, columns=())
+        if index.n_frames < traj.n_frames:
+            raise ValueError("dump Universe has more frames than its file's index")
+        self._box_lo = index.box_lo
+        types = np.asarray(u.atoms.types).astype(int)
+        self._fluid_mask = None if self.fluid_type is None else types == self.fluid_type
+        self._universe = u
+        return traj
+
+    # -- per frame -----------------------------------------------------------------------
+    def _frame_arrays(self, ts):
+        if self._universe is None:
+            x, y, rho = ts.data["x"], ts.data["y"], ts.data["c_rho"]
+            if self.fluid_type is not None:
+                keep = ts.data["type"] == self.fluid_type
+                if not keep.all():
+                    x, y, rho = x[keep], y[keep], rho[keep]
+            return ts.step, x, y, rho
+        lo = self._box_lo[ts.frame]
+        pos = ts.positions.astype(float)
+        x, y = pos[:, 0] + lo[0], pos[:, 1] + lo[1]
+        rho = np.asarray(ts.data["c_rho"], dtype=float)
+        if self._fluid_mask is not None:
+            x, y, rho = x[self._fluid_mask], y[self._fluid_mask], rho[self._fluid_mask]
+        return int(ts.data["step"]), x, y, rho
+
+    def _prepare(self):
+        nf, nz = self.n_frames, self.probe_y.size
+        r = self.results
+        r.step = np.zeros(nf, dtype=np.int64)
+        r.n_particles = np.zeros(nf, dtype=np.int64)
+        r.kernel_sum = np.zeros((nf, nz))
+        r.n_neighbours = np.zeros((nf, nz), dtype=np.int64)
+        r.sum_pvw = np.zeros((nf, nz))  # sum p V W [Pa], consumed by _conclude
+        self._pending, self._pending_atoms = [], 0
+
+    def _single_frame(self):
+        # The frame's particles join a pending batch; _flush evaluates the kernel sums of many
+        # frames with one set of numpy calls (per-frame numpy overhead would otherwise cost
+        # more than the arithmetic).  Results do not depend on the batching.
+        i = self._frame_index
+        step, x, y, rho = self._frame_arrays(self._ts)
+        self.results.step[i] = step
+        self.results.n_particles[i] = x.size
+        near = np.abs(x - self.x_wall) < self.support
+        if not near.all():
+            x, y, rho = x[near], y[near], rho[near]
+        if not np.all(rho > 0):
+            raise ValueError(f"frame {self._ts.frame}: non-positive or NaN density in c_rho")
+        if x.size:
+            self._pending.append((i, x, y, rho))
+            self._pending_atoms += x.size
+            if self._pending_atoms >= self.flush_atoms:
+                self._flush()
+
+    def _flush(self):
+        """Kernel sums at all probes for the pending frames (vectorised over frames)."""
+        if not self._pending:
+            return
+        pending, self._pending, self._pending_atoms = self._pending, [], 0
+        nz, R = self.probe_y.size, self.support
+        slots = np.array([f[0] for f in pending])
+        sizes = np.array([f[1].size for f in pending])
+        x = np.concatenate([f[1] for f in pending])
+        y = np.concatenate([f[2] for f in pending])
+        rho = np.concatenate([f[3] for f in pending])
+        slot = np.repeat(np.arange(len(pending)), sizes)
+        # One sorted key for all frames: frame n occupies (n span, (n + 1) span) with room
+        # for every probe window, so windows never reach a neighbouring frame.
+        y0 = min(y.min(), self.probe_y[0]) - R - 1.0
+        span = max(y.max(), self.probe_y[-1]) + R + 1.0 - y0
+        key = slot * span + (y - y0)
+        order = np.argsort(key, kind="stable")
+        keys = key[order]
+        base = (np.arange(len(pending)) * span)[:, None] + (self.probe_y - y0)[None, :]
+        lo = np.searchsorted(keys, (base - R).ravel(), "left")
+        hi = np.searchsorted(keys, (base + R).ravel(), "right")
+        counts = hi - lo
+        total = int(counts.sum())
+        if total == 0:
+            return
+        pair = np.repeat(np.arange(counts.size), counts)  # = frame slot * nz + probe
+        k = order[np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)]
+        ddx = self.x_wall - x[k]
+        ddy = self.probe_y[pair % nz] - y[k]
+        r = np.sqrt(ddx * ddx + ddy * ddy)
+        w = kernel_w(self.kernel, r, self.h, 2)  # 0 outside the support
+        volume = self.mass / rho  # per particle, then gathered per pair
+        p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
+        n = counts.size
+        self.results.kernel_sum[slots] = np.bincount(
+            pair, weights=volume[k] * w, minlength=n).reshape(-1, nz)
+        self.results.n_neighbours[slots] = np.bincount(
+            pair, weights=r < R, minlength=n).reshape(-1, nz).astype(np.int64)
+        self.results.sum_pvw[slots] = np.bincount(
+            pair, weights=p_volume[k] * w, minlength=n).reshape(-1, nz)
+
+    # -- conclusion ----------------------------------------------------------------------
+    def _conclude(self):
+        from .results import wall_units
+
+        if getattr(self, "_pending", None):
+            self._flush()
+        r = self.results
+        sum_pvw = r.pop("sum_pvw")
+        y = self.probe_y
+        r.z = y.copy()
+        r.time = r.step * self.dt
+        ks = r.kernel_sum
+        r.valid = (ks >= self.wet_threshold) & (r.n_neighbours > 0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            shep = np.where(r.valid, sum_pvw / np.where(ks > 0, ks, 1.0), np.nan)
+        alpha = np.where(r.valid, self.alpha_cut * sum_pvw, np.nan)
+        r.pressure_shepard = shep
+        r.pressure_alpha = alpha
+        for name, p in (("shepard", shep), ("alpha", alpha)):
+            wet = np.where(r.valid, p, 0.0)
+            if y.size > 1:
+                r[f"force_{name}"] = np.trapezoid(wet, y, axis=1)
+                r[f"moment_{name}"] = np.trapezoid(wet * (y - self.y_wall_toe), y, axis=1)
+            else:
+                r[f"force_{name}"] = np.full(self.n_frames, np.nan)
+                r[f"moment_{name}"] = np.full(self.n_frames, np.nan)
+            peak, when = _peaks(p, r.valid, r.time)
+            suffix = "" if name == "shepard" else "_alpha"
+            r[f"peak_pressure{suffix}"] = peak
+            r[f"peak_time{suffix}"] = when
+        if self.y_swl is None:
+            r.hydrostatic = np.full(y.size, np.nan)
+        else:
+            r.hydrostatic = self.rho0 * self.g * np.maximum(self.y_swl - y, 0.0)
+        r.units = wall_units()
+        r.parameters = {
+            "x_wall": self.x_wall, "rho0": self.rho0, "c0": self.c0, "gamma": self.gamma,
+            "h": self.h, "support": self.support, "mass": self.mass, "dt": self.dt,
+            "kernel": self.kernel, "alpha_cut": self.alpha_cut, "g": self.g,
+            "wet_threshold": self.wet_threshold, "y_swl": self.y_swl,
+            "y_wall_toe": self.y_wall_toe,
+            "fluid_type": self.fluid_type, "dx": self.dx,
+            "still_water_kernel_sum": self.still_water_kernel_sum,
+        }
+        r.warnings = list(getattr(self._trajectory, "warnings", []))
+
+
+def _peaks(p, valid, time):
+    """Per-probe maximum of p over valid frames and its time (NaN where never valid)."""
+    nz = p.shape[1]
+    peak = np.full(nz, np.nan)
+    when = np.full(nz, np.nan)
+    if p.shape[0] == 0:
+        return peak, when
+    masked = np.where(valid, p, -np.inf)
+    idx = np.argmax(masked, axis=0)
+    any_valid = valid.any(axis=0)
+    peak[any_valid] = masked[idx, np.arange(nz)][any_valid]
+    when[any_valid] = time[idx][any_valid]
+    return peak, when
+
+
+# --------------------------------------------------------------------------------------------
+# Run directory: paddle, free surface, reduce_run
+# --------------------------------------------------------------------------------------------
+
+def read_paddle(path):
+    """paddle.dat (fix ave/time: step, time [s], x [m], v [m/s]) -> dict of arrays."""
+    rows = []
+    with open(path) as fh:
+        for line in fh:
+            s = line.strip()
+            if not s or s.startswith("#"):
+                continue
+            fields = s.split()
+            if len(fields) < 4:
+                raise ValueError(f"{path}: expected 4 columns (step time x v), got {s!r}")
+            rows.append([float(v) for v in fields[:4]])
+    a = np.array(rows, dtype=float).reshape(-1, 4)
+    return {"step": a[:, 0].astype(np.int64), "time": a[:, 1], "x_measured": a[:, 2],
+            "v_measured": a[:, 3]}
+
+
+def free_surface(dump, dx: float, x_wall: float, dt: float, fluid_type: int = FLUID):
+    """Free-surface elevation from a full-snapshot dump.
+
+    Bins of width dx centred on x_wall - k dx (k = 0, 1, ... back to the box's lower x bound,
+    so that the initial lattice columns sit at bin centres); in each bin and snapshot the
+    highest fluid particle's y plus dx/2 (the top of its volume); NaN in empty bins.
+    Returns dict(time [s], step, x [m] bin centres ascending, eta [m] shape [time, x]).
+    """
+    dx = _positive("dx", dx, "m")
+    reader = dump if isinstance(dump, LammpsDump) else LammpsDump(dump, dt=dt)
+    reader.set_columns(("type", "x", "y"))
+    if reader.n_frames == 0:
+        return {"time": np.zeros(0), "step": np.zeros(0, np.int64), "x": np.zeros(0),
+                "eta": np.zeros((0, 0)), "warnings": list(reader.warnings)}
+    nbins = int(math.floor((x_wall - reader.box_lo[:, 0].min()) / dx + 0.5)) + 1
+    centres = x_wall - dx * np.arange(nbins)[::-1]
+    eta = np.full((reader.n_frames, nbins), -np.inf)
+    for fr in reader:
+        fluid = fr["type"] == fluid_type
+        x, y = fr["x"][fluid], fr["y"][fluid]
+        b = np.floor((x - (x_wall - (nbins - 0.5) * dx)) / dx).astype(np.int64)
+        ok = (b >= 0) & (b < nbins)
+        np.maximum.at(eta[fr.frame], b[ok], y[ok])
+    eta = np.where(np.isfinite(eta), eta + 0.5 * dx, np.nan)
+    out = {"time": reader.times.astype(float), "step": reader.steps.copy(), "x": centres,
+           "eta": eta, "warnings": list(reader.warnings)}
+    reader.close()
+    return out
+
+
+_REQUIRED_DERIVED = ("rho0", "c0", "gamma", "g", "h", "mass", "dt", "x_wall", "y_wall_toe",
+                     "y_swl", "probe_heights", "dx")
+
+
+def load_run_json(run_dir):
+    path = Path(run_dir) / RUN_JSON
+    if not path.is_file():
+        raise FileNotFoundError(f"no {RUN_JSON} in {run_dir}")
+    with open(path) as fh:
+        meta = json.load(fh)
+    derived = meta.get("derived") or {}
+    missing = [k for k in _REQUIRED_DERIVED if k not in derived]
+    if missing:
+        raise ValueError(f"{path}: 'derived' lacks {missing}")
+    return meta
+
+
+def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_threshold=0.2):
+    """Reduce a run directory to results.h5 (or `output`) and return its path.
+
+    Reads run.json, runs :class:`WallPressure` on dump.wall.lammpstrj(.gz), reads paddle.dat
+    (if present), computes the free surface from dump.snap.lammpstrj(.gz) (if present) and
+    writes everything with :func:`seawall.results.write_results`.  Truncated dumps lose only
+    their last frame; the file's root attribute ``warnings_json`` lists what was dropped.
+    """
+    from . import results as res
+
+    run_dir = Path(run_dir)
+    meta = load_run_json(run_dir)
+    d = meta["derived"]
+    wall_path = find_dump(run_dir, WALL_DUMP)
+    if wall_path is None:
+        raise FileNotFoundError(f"no {WALL_DUMP}(.gz) in {run_dir}")
+    warnings = []
+    band = d.get("probe_band")
+    if band is not None and float(band) < 2.0 * float(d["h"]):
+        warnings.append(f"probe_band {band} m is narrower than the kernel support "
+                        f"{2 * float(d['h'])} m: wall sums miss particles")
+    wp = WallPressure(wall_path, d["x_wall"], d["probe_heights"], rho0=d["rho0"], c0=d["c0"],
+                      gamma=d["gamma"], h=d["h"], mass=d["mass"], dt=d["dt"], g=d["g"],
+                      kernel=kernel, alpha_cut=alpha_cut, wet_threshold=wet_threshold,
+                      y_swl=d["y_swl"], y_wall_toe=d["y_wall_toe"]).run()
+    warnings += wp.results.warnings
+    wp._trajectory.close()
+
+    paddle = None
+    pad_path = run_dir / PADDLE_DAT
+    if pad_path.is_file():
+        paddle = read_paddle(pad_path)
+        law = d.get("paddle")
+        if law:
+            paddle["x_commanded"] = paddle_position(
+                paddle["time"], law["x0"], law["amplitude"], law["lam"], law["omega"],
+                law.get("t_start", 0.0))
+        else:
+            paddle["x_commanded"] = np.full(paddle["time"].shape, np.nan)
+            warnings.append("paddle.dat present but run.json has no paddle law")
+
+    surface = None
+    snap_path = find_dump(run_dir, SNAP_DUMP)
+    if snap_path is not None:
+        surface = free_surface(snap_path, d["dx"], d["x_wall"], d["dt"])
+        warnings += surface.pop("warnings")
+
+    out = Path(output) if output is not None else run_dir / RESULTS_H5
+    attrs = dict(wp.results.parameters)
+    attrs["wall_dump"] = wall_path.name
+    attrs["n_frames"] = int(wp.n_frames)
+    res.write_results(out, wall=wp.results, paddle=paddle, surface=surface,
+                      scene=meta.get("scene", {}), run_versions=meta.get("versions", {}),
+                      attrs=attrs, warnings=warnings)
+    return out
