@@ -1,0 +1,96 @@
+"""`seawall` command line: run a scene, reduce its dumps to wall pressures, plot the figures."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from seawall.lammps import LammpsError
+from seawall.scene import SceneError, load_scene
+
+
+def _scene_with_overrides(args) -> "object":
+    scene = load_scene(args.scene)
+    changes = {}
+    if args.dx is not None:
+        changes["resolution.dx"] = args.dx
+    if args.t_end is not None:
+        changes["time.t_end"] = args.t_end
+    if args.np is not None:
+        changes["run.ranks"] = args.np
+    return scene.replace(changes) if changes else scene
+
+
+def cmd_run(args) -> int:
+    from seawall.pipeline import Progress, run_scene
+
+    scene = _scene_with_overrides(args)
+    run_dir = Path(args.out) if args.out else Path("runs") / scene.name
+    print(f"seawall run: {scene.name} -> {run_dir} on {scene.run.ranks} rank(s)", file=sys.stderr)
+    result = run_scene(scene, run_dir, progress=Progress(scene.time.t_end))
+    print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir}", file=sys.stderr)
+    if args.reduce or args.plot:
+        cmd_reduce(argparse.Namespace(run_dir=run_dir))
+    if args.plot:
+        cmd_plot(argparse.Namespace(run_dir=run_dir))
+    return 0
+
+
+def cmd_reduce(args) -> int:
+    from seawall.reduce import reduce_run
+
+    path = reduce_run(Path(args.run_dir))
+    print(f"wall pressures: {path}")
+    return 0
+
+
+def cmd_plot(args) -> int:
+    from seawall.plots import plot_run
+
+    for png in plot_run(Path(args.run_dir)):
+        print(f"figure: {png}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="seawall", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run a scene (TOML) with inputs/wave.in under mpirun")
+    run.add_argument("scene", help="scene file, e.g. inputs/scenes/seawall_paper.toml")
+    run.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
+    run.add_argument("--dx", type=float, help="particle spacing [m] (overrides resolution.dx)")
+    run.add_argument("--t-end", type=float, help="simulated time [s] (overrides time.t_end)")
+    run.add_argument("--out", help="run directory (default runs/<scene name>)")
+    run.add_argument("--reduce", action="store_true", help="reduce the dumps after the run")
+    run.add_argument("--plot", action="store_true", help="reduce and plot after the run")
+    run.set_defaults(func=cmd_run)
+
+    red = sub.add_parser("reduce", help="dumps of a run directory -> results.h5 (wall pressures)")
+    red.add_argument("run_dir")
+    red.set_defaults(func=cmd_reduce)
+
+    plot = sub.add_parser("plot", help="results.h5 of a run directory -> PNG figures")
+    plot.add_argument("run_dir")
+    plot.set_defaults(func=cmd_plot)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except SceneError as err:
+        print(f"seawall: invalid scene:\n{err}", file=sys.stderr)
+        return 2
+    except LammpsError as err:
+        print(f"seawall: {err}", file=sys.stderr)
+        return 3
+    except FileNotFoundError as err:
+        print(f"seawall: {err}", file=sys.stderr)
+        return 4
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

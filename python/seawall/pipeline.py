@@ -1,0 +1,118 @@
+"""Scene -> LAMMPS run directory: the resolved scene, the versions, and the run itself.
+
+A run directory holds everything needed to reduce, plot, resume or audit a run:
+    run.json         {"scene": resolved scene, "derived": SI numbers, "lammps_vars": the -var
+                     values passed to wave.in, "versions": packages, plugin hash, git revision}
+    resolved.vars    every value wave.in actually used
+    log.lammps, lammps.out, dump.wall.lammpstrj, dump.snap.lammpstrj, paddle.dat, restarts
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from seawall import geometry
+from seawall.lammps import LammpsRun, run_lammps
+from seawall.provenance import versions
+from seawall.runtime import repo_root
+from seawall.scene import Scene, derived, lammps_vars
+
+RUN_JSON = "run.json"
+
+
+def wave_input() -> Path:
+    return repo_root() / "inputs" / "wave.in"
+
+
+def run_metadata(scene: Scene) -> dict:
+    """Everything a reducer needs to know about a run, in SI units, JSON-able."""
+    d = dict(derived(scene))
+    d.update(rho0=scene.fluid.rho0, gamma=scene.fluid.gamma, g=scene.fluid.g,
+             dx=scene.resolution.dx, x0=scene.geometry.x0,
+             probe_heights=[float(y) for y in geometry.probe_heights(scene)],
+             t_end=scene.time.t_end, kernel="lucy", dimension=2)
+    p = scene.paddle
+    d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=p.amplitude,
+                                              lam=p.lam, omega=p.omega, t_start=p.t_start)
+    return {"scene": scene.to_dict(), "derived": d, "lammps_vars": lammps_vars(scene),
+            "versions": versions()}
+
+
+def write_run_json(scene: Scene, run_dir: Path) -> Path:
+    path = Path(run_dir) / RUN_JSON
+    path.write_text(json.dumps(run_metadata(scene), indent=2) + "\n")
+    return path
+
+
+def read_run_json(run_dir: Path) -> dict:
+    path = Path(run_dir) / RUN_JSON
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} not found: is {run_dir} a run directory made by `seawall run`?")
+    return json.loads(path.read_text())
+
+
+class Progress:
+    """Turns thermo lines into 'simulated time, steps/s, ETA' on a stream, every few seconds."""
+
+    def __init__(self, t_end: float, stream=sys.stderr, every: float = 5.0):
+        self.t_end, self.stream, self.every = t_end, stream, every
+        self.start = time.perf_counter()
+        self.last_print = -1e9
+        self.columns: list[str] | None = None
+        self.first: tuple[float, float] | None = None  # (step, wall time) at the first thermo line
+
+    def __call__(self, line: str) -> None:
+        words = line.split()
+        if words[:2] == ["Step", "Time"]:
+            self.columns = words
+            return
+        if self.columns is None or len(words) != len(self.columns):
+            if line.startswith("Loop time"):
+                self.columns = None
+            return
+        try:
+            step, t = float(words[0]), float(words[1])
+        except ValueError:
+            return
+        now = time.perf_counter()
+        if self.first is None:
+            self.first = (step, now)
+            return
+        if now - self.last_print < self.every and t < self.t_end:
+            return
+        self.last_print = now
+        elapsed = now - self.first[1]
+        rate = (step - self.first[0]) / elapsed if elapsed > 0 else float("nan")
+        sim_rate = t / (now - self.start) if now > self.start else float("nan")
+        eta = (self.t_end - t) / sim_rate if sim_rate > 0 else float("nan")
+        self.stream.write(f"  t = {t:8.3f} / {self.t_end:g} s   {rate:9.0f} steps/s   "
+                          f"ETA {eta / 60:6.1f} min\n")
+        self.stream.flush()
+
+
+@dataclass(frozen=True)
+class RunResult:
+    run_dir: Path
+    lammps: LammpsRun
+
+
+def run_scene(scene: Scene, run_dir: Path | str, *, np: int | None = None,
+              progress: Callable[[str], None] | None = None,
+              timeout: float | None = None) -> RunResult:
+    """Run a (validated) scene with inputs/wave.in in `run_dir` on `np` ranks (default scene's).
+
+    run.json is written before LAMMPS starts, so a failed run still says what it was. A LAMMPS
+    failure raises seawall.lammps.LammpsError with the tail of log.lammps; nothing is deleted.
+    """
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_run_json(scene, run_dir)
+    ranks = scene.run.ranks if np is None else np
+    result = run_lammps(input=wave_input(), cwd=run_dir, np=ranks, variables=lammps_vars(scene),
+                        on_line=progress, timeout=timeout)
+    return RunResult(run_dir=run_dir, lammps=result)

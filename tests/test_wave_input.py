@@ -1,0 +1,59 @@
+"""inputs/wave.in by hand (its own defaults) and via Python (every value from the scene) agree."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from seawall.lammps import parse_thermo, run_lammps
+from seawall.pipeline import wave_input
+from seawall.scene import derived, lammps_vars, load_scene
+
+SCENES = Path(__file__).parents[1] / "inputs" / "scenes"
+HAND_DX = 0.1  # wave.in's default: the paper scene at a coarse dx
+
+
+def read_resolved(path: Path) -> dict[str, str]:
+    pairs = (line.split(None, 1) for line in path.read_text().splitlines() if line.strip())
+    return {k: v.strip() for k, v in pairs}
+
+
+@pytest.fixture(scope="module")
+def two_runs(tmp_path_factory):
+    """The first 50 steps by hand and via Python, serial."""
+    scene = load_scene(SCENES / "seawall_paper.toml").replace({"resolution.dx": HAND_DX})
+    hand = tmp_path_factory.mktemp("hand")
+    piped = tmp_path_factory.mktemp("python")
+    run_lammps(input=wave_input(), cwd=hand, np=1, variables={"run_steps": 50}, timeout=300)
+    run_lammps(input=wave_input(), cwd=piped, np=1,
+               variables={**lammps_vars(scene), "run_steps": 50}, timeout=300)
+    return scene, hand, piped
+
+
+def test_wave_in_defaults_are_the_paper_scene_at_coarse_dx(two_runs):
+    scene, hand, _ = two_runs
+    resolved = read_resolved(hand / "resolved.vars")
+    expected = lammps_vars(scene)
+    for name, value in expected.items():
+        assert float(resolved[name]) == pytest.approx(float(value), rel=1e-12, abs=1e-15), name
+    assert int(resolved["nsteps"]) == derived(scene)["n_steps"]
+
+
+def test_python_vars_reach_lammps_unchanged(two_runs):
+    scene, _, piped = two_runs
+    resolved = read_resolved(piped / "resolved.vars")
+    for name, value in lammps_vars(scene).items():
+        assert float(resolved[name]) == pytest.approx(float(value), rel=1e-15, abs=0), name
+
+
+def test_same_particles_and_same_first_50_steps(two_runs):
+    _, hand, piped = two_runs
+    (t_hand,) = parse_thermo((hand / "log.lammps").read_text())
+    (t_piped,) = parse_thermo((piped / "log.lammps").read_text())
+    assert t_hand["Step"][-1] == t_piped["Step"][-1] == 50
+    assert t_hand["Atoms"] == t_piped["Atoms"]
+    assert t_hand["Atoms"][0] > 7000
+    for column in ("KinEng", "v_vmax_now", "c_rhomin", "c_rhomax", "v_xpad", "f_wall[1]", "f_wall[2]"):
+        assert t_hand[column] == t_piped[column], column
+    assert (hand / "dump.wall.lammpstrj").read_bytes() == (piped / "dump.wall.lammpstrj").read_bytes()
