@@ -138,29 +138,33 @@ def write_results(path, *, wall, paddle=None, surface=None, scene=None, run_vers
     versions = library_versions()
     versions["run"] = dict(run_versions or {})
     tmp = path.with_name(path.name + ".tmp")
-    with h5py.File(tmp, "w") as f:
-        f.attrs["format"] = FORMAT
-        f.attrs["format_version"] = FORMAT_VERSION
-        f.attrs["scene_json"] = _json(scene or {})
-        f.attrs["versions_json"] = _json(versions)
-        f.attrs["created"] = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
-        f.attrs["warnings_json"] = _json(list(warnings))
-        for key, value in (attrs or {}).items():
-            if key in ROOT_ATTRS:
-                raise ValueError(f"write_results: attrs may not override {key!r}")
-            f.attrs[key] = "null" if value is None else value
-        for group, (present, arrays) in groups.items():
-            g = f.create_group(group)
-            g.attrs["present"] = present
-            for name, arr in arrays.items():
-                units, desc, ndim = LAYOUT[f"{group}/{name}"]
-                if arr.ndim != ndim:
-                    raise ValueError(f"write_results: {group}/{name} must be {ndim}-D, "
-                                     f"got shape {arr.shape}")
-                ds = g.create_dataset(name, data=arr,
-                                      compression="gzip" if arr.size > 4096 else None)
-                ds.attrs["units"] = units
-                ds.attrs["description"] = desc
+    try:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["format"] = FORMAT
+            f.attrs["format_version"] = FORMAT_VERSION
+            f.attrs["scene_json"] = _json(scene or {})
+            f.attrs["versions_json"] = _json(versions)
+            f.attrs["created"] = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+            f.attrs["warnings_json"] = _json(list(warnings))
+            for key, value in (attrs or {}).items():
+                if key in ROOT_ATTRS:
+                    raise ValueError(f"write_results: attrs may not override {key!r}")
+                f.attrs[key] = "null" if value is None else value
+            for group, (present, arrays) in groups.items():
+                g = f.create_group(group)
+                g.attrs["present"] = present
+                for name, arr in arrays.items():
+                    units, desc, ndim = LAYOUT[f"{group}/{name}"]
+                    if arr.ndim != ndim:
+                        raise ValueError(f"write_results: {group}/{name} must be {ndim}-D, "
+                                         f"got shape {arr.shape}")
+                    ds = g.create_dataset(name, data=arr,
+                                          compression="gzip" if arr.size > 4096 else None)
+                    ds.attrs["units"] = units
+                    ds.attrs["description"] = desc
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
     tmp.replace(path)
     return path
 
