@@ -23,6 +23,8 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e .
+	# `source .venv/bin/activate` then gives plain `lmp` / `mpirun` our plugin
+	grep -q LAMMPS_PLUGIN_PATH $(VENV)/bin/activate || printf '\n# seawall: auto-load the LAMMPS plugin\nexport LAMMPS_PLUGIN_PATH=%s\nexport OMP_NUM_THREADS=$${OMP_NUM_THREADS:-1}\n' "$(CURDIR)/lammps_plugins" >> $(VENV)/bin/activate
 	touch $@
 
 $(PLUGIN): $(STAMP) $(wildcard lammps_plugins/*.cpp lammps_plugins/*.h) lammps_plugins/Makefile

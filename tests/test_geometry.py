@@ -80,19 +80,32 @@ def test_fluid_area_exact_and_numeric(paper_scene, tank_scene, paper_with):
 
 def test_particle_counts(tank_scene):
     c = G.particle_counts(tank_scene)
-    assert c["fluid"] == 2500  # 2 m x 0.5 m at dx = 0.02
-    # bed 2.1 m, seawall 1.0 m, paddle 1.0 m, end wall 1.0 m at 0.01 m
-    assert (c["bed"], c["seawall"], c["paddle"], c["left_wall"]) == (211, 101, 101, 101)
-    assert c["total"] == 2500 + 211 + 3 * 101
-    assert G.particle_counts(tank_scene, dx=0.04)["fluid"] == 625
+    # 99 columns (x0 + dx .. x_wall - dx) x 25 rows (r0 = dx above the bed .. still water 0.5 m)
+    assert c["fluid"] == 99 * 25
+    # no paddle: the paddle face is a fixed wall; walls = flat bed 0 .. 0.1 m (10) + bed under
+    # the water 2 m (201) + seawall 1 m (100) + end wall 1 m (100) + paddle face 1 m (100)
+    assert (c["walls"], c["paddle"]) == (10 + 201 + 100 + 100 + 100, 0)
+    assert c["total"] == c["fluid"] + c["walls"]
+    assert G.particle_counts(tank_scene, dx=0.04)["fluid"] == 49 * 12
+
+
+def test_fluid_particles_follow_the_bed(paper_scene):
+    xy = G.fluid_particles(paper_scene)
+    dx = paper_scene.resolution.dx
+    above = (xy[:, 1] - G.bed_height(paper_scene, xy[:, 0])) / np.sqrt(1 + 0.05**2)
+    assert above.min() == pytest.approx(dx, rel=1e-9)  # the bottom row sits at r0 = dx (normal)
+    assert xy[:, 1].max() <= G.y_swl(paper_scene) + 1e-9
+    assert xy[:, 0].min() == pytest.approx(paper_scene.geometry.x0 + dx)
+    assert G.x_wall(paper_scene) - xy[:, 0].max() >= dx * (1 - 1e-6)
 
 
 def test_dx_for_particle_count(paper_scene, tank_scene):
     dx = G.dx_for_particle_count(paper_scene, 70_000)
     assert dx == pytest.approx(np.sqrt(70.0 / 70_000))
-    assert G.particle_counts(paper_scene, dx)["fluid"] == pytest.approx(70_000, rel=1e-4)
+    # dx from the area; the columns leave a dx gap at paddle and wall and r0 at the bed: -0.7 %
+    assert G.particle_counts(paper_scene, dx)["fluid"] == pytest.approx(70_000, rel=0.01)
     dx_t = G.dx_for_particle_count(tank_scene, 10_000, include_boundary=True)
-    assert G.estimated_particle_count(tank_scene, dx_t) == pytest.approx(10_000, rel=2e-3)
+    assert G.estimated_particle_count(tank_scene, dx_t) == pytest.approx(10_000, rel=0.02)
     assert dx_t > G.dx_for_particle_count(tank_scene, 10_000)  # fewer fluid, room for walls
     with pytest.raises(ValueError):
         G.dx_for_particle_count(paper_scene, 0)

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+from seawall import geometry
 from seawall.lammps import parse_thermo, run_lammps
 from seawall.pipeline import wave_input
 from seawall.scene import derived, lammps_vars, load_scene
@@ -57,3 +59,27 @@ def test_same_particles_and_same_first_50_steps(two_runs):
     for column in ("KinEng", "v_vmax_now", "c_rhomin", "c_rhomax", "v_xpad", "f_wall[1]", "f_wall[2]"):
         assert t_hand[column] == t_piped[column], column
     assert (hand / "dump.wall.lammpstrj").read_bytes() == (piped / "dump.wall.lammpstrj").read_bytes()
+
+
+def read_snapshot_step0(path: Path):
+    lines = path.read_text().splitlines()
+    n = int(lines[3])
+    cols = lines[8].split()[2:]
+    data = [line.split() for line in lines[9:9 + n]]
+    a = np.array(data, dtype=float)
+    return {c: a[:, i] for i, c in enumerate(cols)}
+
+
+def test_lammps_particles_are_exactly_the_python_geometry(two_runs):
+    scene, _, piped = two_runs
+    snap = read_snapshot_step0(piped / "dump.snap.lammpstrj")
+    expected = {1: geometry.fluid_particles(scene), 2: geometry.boundary_particles(scene)["walls"],
+                3: geometry.boundary_particles(scene)["paddle"]}
+    for atom_type, xy in expected.items():
+        mine = snap["type"] == atom_type
+        got = np.column_stack([snap["x"][mine], snap["y"][mine]])
+        assert len(got) == len(xy), atom_type
+        order = lambda p: p[np.lexsort((p[:, 1], p[:, 0]))]  # noqa: E731
+        np.testing.assert_allclose(order(got), order(xy), rtol=0, atol=1e-7)  # dump has 9 digits
+    counts = geometry.particle_counts(scene)
+    assert counts["total"] == len(snap["id"])

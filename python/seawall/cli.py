@@ -37,6 +37,24 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_prepare(args) -> int:
+    from seawall.pipeline import write_run_json
+
+    scene = _scene_with_overrides(args)
+    run_dir = Path(args.out) if args.out else Path("runs") / scene.name
+    run_dir.mkdir(parents=True, exist_ok=True)
+    print(write_run_json(scene, run_dir))
+    return 0
+
+
+def cmd_vars(args) -> int:
+    from seawall.scene import lammps_vars
+
+    scene = _scene_with_overrides(args)
+    print(" ".join(f"-var {k} {v}" for k, v in lammps_vars(scene).items()))
+    return 0
+
+
 def cmd_reduce(args) -> int:
     from seawall.reduce import reduce_run
 
@@ -66,6 +84,21 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--reduce", action="store_true", help="reduce the dumps after the run")
     run.add_argument("--plot", action="store_true", help="reduce and plot after the run")
     run.set_defaults(func=cmd_run)
+
+    def scene_options(p):
+        p.add_argument("scene", help="scene file (TOML)")
+        p.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
+        p.add_argument("--dx", type=float, help="particle spacing [m]")
+        p.add_argument("--t-end", type=float, help="simulated time [s]")
+
+    prep = sub.add_parser("prepare", help="write run.json for a run started by other means (srun)")
+    scene_options(prep)
+    prep.add_argument("--out", help="run directory (default runs/<scene name>)")
+    prep.set_defaults(func=cmd_prepare)
+
+    var = sub.add_parser("vars", help="print the scene as `-var NAME VALUE` for lmp -in inputs/wave.in")
+    scene_options(var)
+    var.set_defaults(func=cmd_vars)
 
     red = sub.add_parser("reduce", help="dumps of a run directory -> results.h5 (wall pressures)")
     red.add_argument("run_dir")

@@ -24,7 +24,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = [
     "x_wall", "bed_height", "y_swl", "still_water_depth", "probe_heights", "probe_points",
-    "hydrostatic_pressure", "bed_polyline", "fluid_area", "particle_counts",
+    "hydrostatic_pressure", "bed_polyline", "fluid_area", "fluid_particles", "boundary_particles",
+    "particle_counts",
     "estimated_particle_count", "dx_for_particle_count",
 ]
 
@@ -124,20 +125,67 @@ def _boundary_length(scene: Scene) -> dict[str, float]:
     }
 
 
-def particle_counts(scene: Scene, dx: float | None = None) -> dict[str, int]:
-    """Estimated particle numbers at spacing dx [m] (default the scene's), per kind and total.
+def _lammps_round(v: float) -> int:
+    """LAMMPS' round() in variable formulas: half away from zero (Python rounds half to even)."""
+    return int(math.floor(v + 0.5)) if v >= 0 else int(math.ceil(v - 0.5))
 
-    fluid = fluid_area / dx^2 (square lattice); each solid carries one layer of boundary
-    particles at spacing_over_dx * dx: the bed (x_left .. x_wall, along the slope), the seawall
-    face (wall_height), the paddle column (bed at x0 .. paddle_height) and the left end wall
-    (0 .. paddle_height).  The lid is a reflecting wall (no particles).  This is an estimate
-    for choosing dx; inputs/wave.in builds the actual particles.
+
+def fluid_particles(scene: Scene) -> np.ndarray:
+    """Initial fluid positions (n, 2) [m] exactly as inputs/wave.in creates them.
+
+    Columns dx apart from x0 + dx to the last one at least dx before the wall; each column a
+    vertical line dx apart from r0 above the bed (normal distance) up to the still-water level.
     """
-    dx = float(scene.resolution.dx if dx is None else dx)
-    spacing = scene.walls.spacing_over_dx * dx
-    out = {"fluid": int(round(fluid_area(scene) / dx**2))}
-    for kind, length in _boundary_length(scene).items():
-        out[kind] = int(round(length / spacing)) + 1
+    g, dx = scene.geometry, float(scene.resolution.dx)
+    r0 = scene.walls.r0_over_dx * dx
+    cosa = 1.0 / math.sqrt(1.0 + g.slope**2)
+    ncol = math.floor(g.L / dx + 1e-6) - 1
+    xc = g.x0 + dx * np.arange(1, ncol + 1)
+    y1 = g.slope * np.maximum(xc - g.x_toe, 0.0) + r0 / cosa
+    top = y_swl(scene) + 1e-6 * dx
+    rows = np.floor((top - y1) / dx + 1e-9).astype(int) + 1
+    x = np.repeat(xc, rows)
+    y = np.concatenate([y1[k] + dx * np.arange(n) for k, n in enumerate(rows)]) if ncol > 0 else x
+    return np.column_stack([x, y])
+
+
+def boundary_particles(scene: Scene) -> dict[str, np.ndarray]:
+    """Initial boundary positions (n, 2) [m] as inputs/wave.in creates them: 'walls' (bed, flat
+    then sloped; seawall face; left end wall) and 'paddle' (the paddle face at x0; a fixed wall
+    when the scene has no paddle, then listed under 'walls')."""
+    g, dx = scene.geometry, float(scene.resolution.dx)
+    bs = scene.walls.spacing_over_dx * dx
+    xw, ywt = x_wall(scene), float(bed_height(scene, x_wall(scene)))
+    cosa = 1.0 / math.sqrt(1.0 + g.slope**2)
+    nflat = _lammps_round((g.x_toe - g.x_left) / bs)
+    flat_x = g.x_left + np.arange(nflat) * (g.x_toe - g.x_left) / max(nflat, 1)
+    nslope = max(1, _lammps_round((xw - g.x_toe) / (bs * cosa)))
+    i = np.arange(nslope + 1)
+    slope_x = g.x_toe + i * (xw - g.x_toe) / nslope
+    slope_y = g.slope * i * (xw - g.x_toe) / nslope
+    nwall = _lammps_round(g.wall_height / bs)
+    npad = _lammps_round(g.paddle_height / bs)
+    side_y = bs * np.arange(1, npad + 1)
+    walls = [np.column_stack([flat_x, np.zeros_like(flat_x)]), np.column_stack([slope_x, slope_y]),
+             np.column_stack([np.full(nwall, xw), ywt + bs * np.arange(1, nwall + 1)]),
+             np.column_stack([np.full(npad, g.x_left), side_y])]
+    paddle = np.column_stack([np.full(npad, g.x0), side_y])
+    if scene.paddle is None:
+        return {"walls": np.vstack(walls + [paddle]), "paddle": np.empty((0, 2))}
+    return {"walls": np.vstack(walls), "paddle": paddle}
+
+
+def particle_counts(scene: Scene, dx: float | None = None) -> dict[str, int]:
+    """Particle numbers at spacing dx [m] (default the scene's): fluid, walls, paddle, total.
+
+    Exact: counted from fluid_particles / boundary_particles, which mirror inputs/wave.in
+    (tests/test_wave_input.py checks positions and counts against a LAMMPS run).
+    """
+    if dx is not None:
+        scene = scene.replace({"resolution.dx": float(dx)})
+    bound = boundary_particles(scene)
+    out = {"fluid": len(fluid_particles(scene)), "walls": len(bound["walls"]),
+           "paddle": len(bound["paddle"])}
     out["total"] = sum(out.values())
     return out
 

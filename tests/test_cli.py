@@ -1,0 +1,43 @@
+"""The `seawall` command line: bad input is refused before LAMMPS starts, with the field named."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from seawall.cli import main
+
+PAPER = str(Path(__file__).parents[1] / "inputs" / "scenes" / "seawall_paper.toml")
+
+
+def test_bad_override_is_refused_before_lammps(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["run", PAPER, "--dx", "5", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "resolution.dx = 5.0" in err and "<=" in err
+    assert not out.exists()  # nothing started
+
+
+def test_vars_prints_every_wave_in_variable(capsys):
+    assert main(["vars", PAPER, "--dx", "0.1"]) == 0
+    words = capsys.readouterr().out.split()
+    names = words[1::3]
+    assert words[0::3] == ["-var"] * len(names)
+    assert {"dx", "dt", "c0", "probe_every", "paddle"} <= set(names)
+    assert words[words.index("dx") + 1] == "0.1"
+
+
+def test_prepare_writes_run_json_with_scene_and_versions(tmp_path):
+    assert main(["prepare", PAPER, "--dx", "0.1", "--t-end", "2", "--out", str(tmp_path)]) == 0
+    meta = json.loads((tmp_path / "run.json").read_text())
+    assert meta["scene"]["resolution"]["dx"] == 0.1
+    assert meta["scene"]["time"]["t_end"] == 2.0
+    assert meta["derived"]["x_wall"] == 21.6
+    assert meta["derived"]["paddle"]["omega"] == 10.0
+    assert meta["versions"]["lammps"] == "2025.7.22.4.0"
+    assert meta["lammps_vars"]["dx"] == "0.1"
+
+
+def test_missing_run_dir_is_a_clear_error(tmp_path, capsys):
+    assert main(["reduce", str(tmp_path / "nothing")]) == 4
+    assert str(tmp_path / "nothing") in capsys.readouterr().err
