@@ -171,7 +171,6 @@ BAD = [
     ("output.probe_rate", 1e6, "1/dt"),                   # faster than the step
     ("output.probe_spacing", 0.0, "> 0"),
     ("output.probe_spacing", 3.5, "geometry.ds"),
-    ("output.snapshot_interval", 50.0, "t_end"),
     ("output.restart_interval", -1.0, ">= 0"),
     ("output.thermo_interval", -0.1, ">= 0"),
     ("run.ranks", 0, ">= 1"),

@@ -649,9 +649,7 @@ def _validate(s: Scene) -> list[Problem]:
           f"must be in [1/t_end, 1/dt] = [{_fmt(lambda: 1.0 / V('time.t_end'))}, "
           f"{_fmt(lambda: 1.0 / dt())}] Hz (at least one sample per run, at most one per step)",
           "time.t_end", *dt_deps)
-    for n in ("output.snapshot_interval", "output.restart_interval", "output.thermo_interval"):
-        check(n, lambda n=n: V(n) <= V("time.t_end"),
-              f"must be <= time.t_end = {_fmt(lambda: V('time.t_end'))} s", "time.t_end")
+    # an output interval longer than the run is allowed: a short run (--t-end) just writes fewer
     if has_paddle:
         check("paddle.t_start", lambda: V("paddle.t_start") < V("time.t_end"),
               f"must be < time.t_end = {_fmt(lambda: V('time.t_end'))} s", "time.t_end")
