@@ -79,8 +79,9 @@ def fig6_snapshot(run_dir, path, time: float = 20.0, res=None) -> Path:
     # marker diameter ~ the particle spacing dx at the figure's x scale [points]
     xr = max(float(np.ptp(frame["x"])), 1e-9) if frame.n_atoms else 1.0
     size = max((float(r.attrs["dx"]) * 0.8 * 10 * 72 / xr) ** 2, 0.05)
+    lo, hi = np.percentile(p, [1, 99]) if p.size else (0.0, 1.0)  # spikes do not set the scale
     sc = ax.scatter(frame["x"][fluid], frame["y"][fluid], c=p, s=size, marker="o", lw=0,
-                    cmap="viridis", rasterized=True)
+                    cmap="viridis", vmin=lo, vmax=max(hi, lo + 1e-6), rasterized=True)
     fig.colorbar(sc, ax=ax, label="p [kPa]", pad=0.01)
     for t_, colour, label in ((BOUNDARY, "0.55", "bed and wall"), (PADDLE, "k", "paddle")):
         m = kind == t_

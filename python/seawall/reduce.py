@@ -787,7 +787,10 @@ def read_paddle(path):
                 continue
             fields = s.split()
             if len(fields) < 4:
-                raise ValueError(f"{path}: expected 4 columns (step time x v), got {s!r}")
+                raise ValueError(
+                    f"{path}: expected 4 whitespace-separated columns (step time x v), got "
+                    f"{s[:80]!r}; a fix ave/time 'format' without a leading space (e.g. "
+                    f"'%.12g' instead of ' %.12g') runs the numbers together")
             rows.append([float(v) for v in fields[:4]])
     a = np.array(rows, dtype=float).reshape(-1, 4)
     return {"step": a[:, 0].astype(np.int64), "time": a[:, 1], "x_measured": a[:, 2],
@@ -841,12 +844,15 @@ def load_run_json(run_dir):
     return meta
 
 
-def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_threshold=0.2):
+def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_threshold=0.2,
+               n_workers: int = 1):
     """Reduce a run directory to results.h5 (or `output`) and return its path.
 
     Reads run.json, runs :class:`WallPressure` on dump.wall.lammpstrj(.gz), reads paddle.dat
     (if present), computes the free surface from dump.snap.lammpstrj(.gz) (if present) and
-    writes everything with :func:`seawall.results.write_results`.  Truncated dumps lose only
+    writes everything with :func:`seawall.results.write_results`.  n_workers > 1 splits the
+    wall-dump frames over that many processes (MDAnalysis multiprocessing backend; identical
+    results).  Truncated dumps lose only
     their last frame; the file's root attribute ``warnings_json`` lists what was dropped.
     """
     from . import results as res
@@ -865,7 +871,11 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
     wp = WallPressure(wall_path, d["x_wall"], d["probe_heights"], rho0=d["rho0"], c0=d["c0"],
                       gamma=d["gamma"], h=d["h"], mass=d["mass"], dt=d["dt"], g=d["g"],
                       kernel=kernel, alpha_cut=alpha_cut, wet_threshold=wet_threshold,
-                      y_swl=d["y_swl"], y_wall_toe=d["y_wall_toe"]).run()
+                      y_swl=d["y_swl"], y_wall_toe=d["y_wall_toe"])
+    if n_workers > 1 and wp._trajectory.n_frames >= n_workers:
+        wp.run(backend="multiprocessing", n_workers=int(n_workers))
+    else:
+        wp.run()
     warnings += wp.results.warnings
     wp._trajectory.close()
 
