@@ -681,35 +681,33 @@ class WallPressure(AnalysisBase):
         y = np.concatenate([f[2] for f in pending])
         rho = np.concatenate([f[3] for f in pending])
         slot = np.repeat(np.arange(len(pending)), sizes)
-        # One sorted key for all frames: frame n occupies (n span, (n + 1) span) with room
-        # for every probe window, so windows never reach a neighbouring frame.
-        y0 = min(y.min(), self.probe_y[0]) - R - 1.0
-        span = max(y.max(), self.probe_y[-1]) + R + 1.0 - y0
-        key = slot * span + (y - y0)
-        order = np.argsort(key, kind="stable")
-        keys = key[order]
-        base = (np.arange(len(pending)) * span)[:, None] + (self.probe_y - y0)[None, :]
-        lo = np.searchsorted(keys, (base - R).ravel(), "left")
-        hi = np.searchsorted(keys, (base + R).ravel(), "right")
-        counts = hi - lo
+        # Each particle reaches the probes within the chord |y_j - y_k| < c_k of the support
+        # circle, c_k = sqrt(R^2 - (x_wall - x_k)^2); probe_y is sorted, so two
+        # searchsorted calls give every particle's probe range, with no sort of particles.
+        ddx = self.x_wall - x
+        chord = np.sqrt(np.maximum(R * R - ddx * ddx, 0.0))
+        lo = np.searchsorted(self.probe_y, y - chord, "right")
+        hi = np.searchsorted(self.probe_y, y + chord, "left")
+        counts = np.maximum(hi - lo, 0)
         total = int(counts.sum())
         if total == 0:
             return
-        pair = np.repeat(np.arange(counts.size), counts)  # = frame slot * nz + probe
-        k = order[np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)]
-        ddx = self.x_wall - x[k]
-        ddy = self.probe_y[pair % nz] - y[k]
+        k = np.repeat(np.arange(x.size), counts)  # particle of each pair
+        j = np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)  # probe
+        ddy = self.probe_y[j] - y[k]
+        ddx = ddx[k]
         r = np.sqrt(ddx * ddx + ddy * ddy)
         w = kernel_w(self.kernel, r, self.h, 2)  # 0 outside the support
         volume = self.mass / rho  # per particle, then gathered per pair
         p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
-        n = counts.size
+        row = slot[k] * nz + j  # (frame slot, probe) of each pair
+        n = len(pending) * nz
         self.results.kernel_sum[slots] = np.bincount(
-            pair, weights=volume[k] * w, minlength=n).reshape(-1, nz)
+            row, weights=volume[k] * w, minlength=n).reshape(-1, nz)
         self.results.n_neighbours[slots] = np.bincount(
-            pair, weights=r < R, minlength=n).reshape(-1, nz).astype(np.int64)
+            row[r < R], minlength=n).reshape(-1, nz)
         self.results.sum_pvw[slots] = np.bincount(
-            pair, weights=p_volume[k] * w, minlength=n).reshape(-1, nz)
+            row, weights=p_volume[k] * w, minlength=n).reshape(-1, nz)
 
     # -- conclusion ----------------------------------------------------------------------
     def _conclude(self):
