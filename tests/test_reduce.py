@@ -439,3 +439,20 @@ def test_throughput(tmp_path):
     # CPU time, so that other work on the machine does not fail the test; measured on an
     # idle 2-core machine: serial 1.4e6/s, 2 processes 2.0e6/s (wall clock)
     assert rates["serial per CPU second"] > 8e5
+
+
+def test_paddle_dat_with_run_together_columns_is_refused(tmp_path):
+    # fix ave/time ... format %.12g (no leading space) writes "001.60" for 0 0 1.6 0
+    (tmp_path / "paddle.dat").write_text("# fix padout\n# TimeStep v_t f_pad[1] f_pad[2]\n"
+                                         "001.60\n630.00491.60001 0.0049\n")
+    with pytest.raises(ValueError, match="leading space"):
+        red.read_paddle(tmp_path / "paddle.dat")
+
+
+def test_reduce_run_in_two_processes_matches_serial(tmp_path):
+    from seawall.results import read_results
+    write_run_dir(tmp_path / "a", n_frames=6)
+    one = read_results(red.reduce_run(tmp_path / "a"))
+    two = read_results(red.reduce_run(tmp_path / "a", tmp_path / "two.h5", n_workers=2))
+    for key in ("wall/pressure_shepard", "wall/force_alpha", "wall/valid", "wall/time"):
+        np.testing.assert_array_equal(one[key], two[key])

@@ -2,10 +2,11 @@
 
 The near-wall dump (``dump.wall.lammpstrj``, optionally ``.gz``) holds the fluid atoms in a
 band x >= x_wall - probe_band.  That group is dynamic, so the number of atoms changes from
-frame to frame, which the MDAnalysis LAMMPSDUMP reader refuses ("Number of atoms in
-trajectory changed"); it also shifts every frame so that the box's lower corner is at the
-origin and reads float32.  :class:`LammpsDump` is therefore our own reader: it indexes the
-frames once, reads only the columns asked for, parses many frames per call to
+frame to frame, which the MDAnalysis 2.11 LAMMPSDUMP reader cannot follow (it sizes frames by
+the first one: a growing count raises "Number of atoms in trajectory changed", a shrinking
+one silently loses frames); it also shifts every frame so that the box's lower corner is at
+the origin, and reads float32.  :class:`LammpsDump` is therefore our own reader: it indexes
+the frames once, reads only the columns asked for, parses many frames per call to
 ``numpy.loadtxt`` and presents the small trajectory interface that
 :class:`MDAnalysis.analysis.base.AnalysisBase` iterates over.  :class:`WallPressure` is an
 AnalysisBase subclass over that reader; it also accepts an MDAnalysis Universe of a dump with
@@ -24,23 +25,26 @@ which it has units of Pa/m^2; it is the SPH interpolant eq. (1) of p, so V_k is 
 
 A probe is *valid* (wet) when S_j >= wet_threshold and it has at least one neighbour.  A wall
 probe sees at most half a support, and the layer between the wall and the first fluid column
-(dx from the wall) is empty, so deep in still water S_j is well below 1/2: about 0.254 for
-Lucy with h = 1.3 dx (:func:`still_water_wall_kernel_sum` computes it for any kernel, h, dx;
+(dx from the wall) is empty, so deep in still water S_j is well below 1/2: 0.255 for Lucy
+with h = 1.3 dx (:func:`still_water_wall_kernel_sum` computes it for any kernel, h, dx;
 dx = sqrt(mass / rho0) in 2D).  At the free surface it falls to about half of that (0.128),
 and to 0.19 half a particle spacing below it.  The default 0.2 is about 0.8 of the submerged
-value at h = 1.3 dx: it keeps every probe whose support is essentially full and drops the top
-~dx/2 of the water column (where p < rho0 g dx anyway) together with the spray, thin films
-and droplets that touch a probe above the surface, where a Shepard ratio of a handful of
-particles is noise.  The threshold must lie below the submerged value, else every probe is
-dry: WallPressure refuses such a threshold (for the default: h < 1.08 dx with Lucy,
-h < 1.15 dx with the cubic spline).
+value at h = 1.3 dx: it keeps every probe whose support is essentially full and drops the
+probes within about dx of the surface (where p < rho0 g dx anyway) together with the spray,
+thin films and droplets that touch a probe above the surface, where a Shepard ratio of a
+handful of particles is noise.  The threshold must lie below the submerged value, else every
+probe is dry: WallPressure refuses such a threshold (for the default: h < 1.08 dx with Lucy,
+h < 1.15 dx with the cubic spline).  The same criterion makes the probes within about dx of
+the bed dry (the wall dump holds no bed particles: a quarter support of fluid), so the force
+over the probes misses that strip (6 % of rho0 g d^2/2 on the 0.5 m test lattice).
 Invalid probes carry NaN in the pressure arrays; the force and moment integrals take them
 as p = 0 (dry).
 
 The alpha_cut estimator is biased at the wall by alpha_cut * S - 1 in still water: with
-alpha_cut = 2 and the submerged kernel sum above, -49 % for Lucy at h = 1.3 dx (the paper's
-factor 2 assumes the fluid fills the half support right up to the probe).  The Shepard
-estimator has no such bias (1e-4 relative on a hydrostatic lattice).
+alpha_cut = 2 and the submerged kernel sum above, -49 % for Lucy at h = 1.3 dx, -52 % for
+the cubic spline (the paper's factor 2 assumes the fluid fills the half support right up to
+the probe; 1/S = 3.9 would remove the bias).  The Shepard estimator has no such bias (4e-5
+relative on a hydrostatic lattice).
 """
 
 from __future__ import annotations
@@ -270,7 +274,7 @@ class LammpsDump:
         self.n_atoms = np.array([r[3] for r in recs], dtype=np.int64)
         self.box_lo = np.array([r[4] for r in recs], dtype=float).reshape(-1, 3)
         self.box_hi = np.array([r[5] for r in recs], dtype=float).reshape(-1, 3)
-        if recs and not self._frame_complete(len(recs) - 1):
+        if recs and not self._frame_complete(len(recs) - 1, buf, base):
             k = len(recs) - 1
             self._truncate(f"frame {k} (step {self.steps[k]}) has fewer than its "
                            f"{self.n_atoms[k]} atom lines at the end of the file and was dropped")
@@ -284,8 +288,14 @@ class LammpsDump:
         self.warnings.append(msg)
         log.warning(msg)
 
-    def _frame_complete(self, k) -> bool:
-        block = self._read_block(k)
+    def _frame_complete(self, k, tail=b"", tail_base=0) -> bool:
+        # the end of the file is usually still in the index buffer `tail` (no second pass
+        # over a gzip stream just to look at its last frame)
+        start, end = int(self._atoms_offsets[k]), int(self._ends[k])
+        if tail_base <= start and end - tail_base <= len(tail):
+            block = tail[start - tail_base:end - tail_base]
+        else:
+            block = self._read_block(k)
         n = int(self.n_atoms[k])
         if n == 0:
             return block.strip() == b""
