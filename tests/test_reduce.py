@@ -456,3 +456,29 @@ def test_reduce_run_in_two_processes_matches_serial(tmp_path):
     two = read_results(red.reduce_run(tmp_path / "a", tmp_path / "two.h5", n_workers=2))
     for key in ("wall/pressure_shepard", "wall/force_alpha", "wall/valid", "wall/time"):
         np.testing.assert_array_equal(one[key], two[key])
+
+
+def test_lammps_header_variants(tmp_path):
+    """Box lines as LAMMPS writes them (%-.16e, ff/pp flags) and a triclinic box."""
+    text = ("ITEM: TIMESTEP\n7\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp\n"
+            "-2.0000000000000001e-01 2.1800000000000001e+01\n"
+            "-2.0000000000000001e-01 1.2000000000000000e+01\n"
+            "-5.0000000000000003e-02 5.0000000000000003e-02\n"
+            "ITEM: ATOMS id type x y z vx vy vz c_rho\n"
+            "6772 1 21.3 1.08512492 0 0 0 0 1001.26607\n"
+            "6802 1 21.4 1.09012492 0 0 0 0 1001.2639\n"
+            "ITEM: TIMESTEP\n8\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS xy xz yz pp pp pp\n"
+            "0 10 0.5\n-1 4 0\n-0.1 0.1 0\n"
+            "ITEM: ATOMS id type x y z vx vy vz c_rho\n"
+            "1 1 3.5 1.5 0 0 0 0 1000\n")
+    (tmp_path / "d.lammpstrj").write_text(text)
+    r = LammpsDump(tmp_path / "d.lammpstrj", dt=0.5)
+    assert r.n_frames == 2 and list(r.steps) == [7, 8] and list(r.n_atoms) == [2, 1]
+    np.testing.assert_allclose(r.box_lo[0], [-0.2, -0.2, -0.05])
+    np.testing.assert_allclose(r.box_hi[1], [10, 4, 0.1])
+    np.testing.assert_allclose(r.times, [3.5, 4.0])
+    f0 = r[0]
+    np.testing.assert_allclose(f0["c_rho"], [1001.26607, 1001.2639])
+    np.testing.assert_allclose(f0["y"], [1.08512492, 1.09012492])
+    with pytest.raises(ValueError, match="lacks columns"):
+        LammpsDump(tmp_path / "d.lammpstrj", columns=("x", "c_p"))

@@ -95,6 +95,7 @@ def library_versions() -> dict:
 
     return {"seawall": __version__, "lammps": dist("lammps"), "numpy": np.__version__,
             "MDAnalysis": MDAnalysis.__version__, "h5py": h5py.__version__,
+            "scipy": dist("scipy"), "matplotlib": dist("matplotlib"),
             "python": platform.python_version()}
 
 
