@@ -628,27 +628,20 @@ class WallPressure(AnalysisBase):
         if index.n_frames < traj.n_frames:
             raise ValueError("dump Universe has more frames than its file's index")
         self._box_lo = index.box_lo
-        types = np.asarray(u.atoms.types).astype(int)
-        self._fluid_mask = None if self.fluid_type is None else types == self.fluid_type
+        self._types = np.asarray(u.atoms.types).astype(int)
         self._universe = u
         return traj
 
     # -- per frame -----------------------------------------------------------------------
     def _frame_arrays(self, ts):
+        """(step, atom types or None, x, y, rho) of a frame, unfiltered, unshifted [m]."""
         if self._universe is None:
-            x, y, rho = ts.data["x"], ts.data["y"], ts.data["c_rho"]
-            if self.fluid_type is not None:
-                keep = ts.data["type"] == self.fluid_type
-                if not keep.all():
-                    x, y, rho = x[keep], y[keep], rho[keep]
-            return ts.step, x, y, rho
+            kind = ts.data["type"] if self.fluid_type is not None else None
+            return ts.step, kind, ts.data["x"], ts.data["y"], ts.data["c_rho"]
         lo = self._box_lo[ts.frame]
         pos = ts.positions.astype(float)
-        x, y = pos[:, 0] + lo[0], pos[:, 1] + lo[1]
         rho = np.asarray(ts.data["c_rho"], dtype=float)
-        if self._fluid_mask is not None:
-            x, y, rho = x[self._fluid_mask], y[self._fluid_mask], rho[self._fluid_mask]
-        return int(ts.data["step"]), x, y, rho
+        return (int(ts.data["step"]), self._types, pos[:, 0] + lo[0], pos[:, 1] + lo[1], rho)
 
     def _prepare(self):
         nf, nz = self.n_frames, self.probe_y.size
@@ -661,20 +654,15 @@ class WallPressure(AnalysisBase):
         self._pending, self._pending_atoms = [], 0
 
     def _single_frame(self):
-        # The frame's particles join a pending batch; _flush evaluates the kernel sums of many
-        # frames with one set of numpy calls (per-frame numpy overhead would otherwise cost
-        # more than the arithmetic).  Results do not depend on the batching.
+        # The frame's particles join a pending batch; _flush filters them and evaluates the
+        # kernel sums of many frames with one set of numpy calls (per-frame numpy calls would
+        # cost more than the arithmetic on frames of ~100 atoms).  Results do not depend on
+        # the batching.
         i = self._frame_index
-        step, x, y, rho = self._frame_arrays(self._ts)
+        step, kind, x, y, rho = self._frame_arrays(self._ts)
         self.results.step[i] = step
-        self.results.n_particles[i] = x.size
-        near = np.abs(x - self.x_wall) < self.support
-        if not near.all():
-            x, y, rho = x[near], y[near], rho[near]
-        if not np.all(rho > 0):
-            raise ValueError(f"frame {self._ts.frame}: non-positive or NaN density in c_rho")
         if x.size:
-            self._pending.append((i, x, y, rho))
+            self._pending.append((i, self._ts.frame, kind, x, y, rho))
             self._pending_atoms += x.size
             if self._pending_atoms >= self.flush_atoms:
                 self._flush()
@@ -686,11 +674,21 @@ class WallPressure(AnalysisBase):
         pending, self._pending, self._pending_atoms = self._pending, [], 0
         nz, R = self.probe_y.size, self.support
         slots = np.array([f[0] for f in pending])
-        sizes = np.array([f[1].size for f in pending])
-        x = np.concatenate([f[1] for f in pending])
-        y = np.concatenate([f[2] for f in pending])
-        rho = np.concatenate([f[3] for f in pending])
+        sizes = np.array([f[3].size for f in pending])
         slot = np.repeat(np.arange(len(pending)), sizes)
+        x = np.concatenate([f[3] for f in pending])
+        y = np.concatenate([f[4] for f in pending])
+        rho = np.concatenate([f[5] for f in pending])
+        if self.fluid_type is not None:
+            fluid = np.concatenate([f[2] for f in pending]) == self.fluid_type
+            slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
+        self.results.n_particles[slots] = np.bincount(slot, minlength=len(pending))
+        bad = ~(rho > 0)
+        if bad.any():
+            frame = pending[slot[np.argmax(bad)]][1]
+            raise ValueError(f"frame {frame}: non-positive or NaN density in c_rho")
+        near = np.abs(x - self.x_wall) < R
+        slot, x, y, rho = slot[near], x[near], y[near], rho[near]
         # Each particle reaches the probes within the chord |y_j - y_k| < c_k of the support
         # circle, c_k = sqrt(R^2 - (x_wall - x_k)^2); probe_y is sorted, so two
         # searchsorted calls give every particle's probe range, with no sort of particles.
