@@ -55,6 +55,7 @@ import json
 import logging
 import math
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -123,7 +124,7 @@ def _read(fh, n: int) -> bytes:
     read1 = getattr(fh, "read1", fh.read)  # read() would drop the bytes before the error
     while left > 0:
         try:
-            part = read1(min(left, 1 << 20))
+            part = read1(left)
         except EOFError:  # "Compressed file ended before the end-of-stream marker"
             break
         if not part:
@@ -133,8 +134,37 @@ def _read(fh, n: int) -> bytes:
     return b"".join(parts)
 
 
+_HEADER = re.compile(rb"ITEM: TIMESTEP\n(\d+)\nITEM: NUMBER OF ATOMS\n(\d+)\n"
+                     rb"ITEM: BOX BOUNDS[^\n]*\n([^\n]*)\n([^\n]*)\n([^\n]*)\n"
+                     rb"ITEM: ATOMS ([^\n]*)\n")
+_COLUMNS_CACHE: dict = {}
+
+
 def _parse_header(buf: bytes, start: int):
     """Parse the frame header at buf[start:].  None if buf ends inside it.
+
+    The usual 9-line header is matched by one regular expression; anything else (or a
+    header cut by the end of the buffer) goes through the line-by-line parser.
+    """
+    m = _HEADER.match(buf, start)
+    if m is not None:
+        try:
+            lo, hi = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
+            for d in range(3):
+                fields = m.group(3 + d).split()
+                lo[d], hi[d] = float(fields[0]), float(fields[1])
+            cols = _COLUMNS_CACHE.get(m.group(6))
+            if cols is None:
+                cols = _COLUMNS_CACHE.setdefault(
+                    m.group(6), tuple(c.decode() for c in m.group(6).split()))
+            return int(m.group(1)), int(m.group(2)), lo, hi, cols, m.end()
+        except (ValueError, IndexError):
+            pass  # let the general parser say what is wrong
+    return _parse_header_lines(buf, start)
+
+
+def _parse_header_lines(buf: bytes, start: int):
+    """Line-by-line header parser (any ITEM order); None if buf ends inside the header.
 
     Returns (step, n_atoms, lo[3], hi[3], columns, end) with end the offset of the first atom
     line.  Raises ValueError for a complete but malformed header.
