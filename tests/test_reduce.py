@@ -437,7 +437,7 @@ def test_throughput(tmp_path):
             rates["serial per CPU second"] = pf / (time.process_time() - c0)
     print({k: f"{v:.3g} particle-frames/s" for k, v in rates.items()})
     # CPU time, so that other work on the machine does not fail the test; measured on an
-    # idle 2-core machine: serial 1.4e6/s, 2 processes 2.0e6/s (wall clock)
+    # idle 2-core machine: serial 1.4e6/s, 2 processes 1.9e6/s (wall clock, this dump)
     assert rates["serial per CPU second"] > 8e5
 
 
