@@ -40,7 +40,14 @@ plugin-demo: setup
 	mkdir -p runs/plugin_demo && cd runs/plugin_demo && \
 	  mpirun -np $(NP) lmp -in $(CURDIR)/inputs/plugin_demo.in
 
-demo: plugin-demo
+# the default seawall scene: the paper's case at coarse dx over the full 40 s on $(NP) ranks,
+# then wall pressures (results.h5) and the figures
+DEMO_DIR ?= runs/demo
+DEMO_DX ?= 0.1
+demo: setup
+	$(VENV)/bin/seawall run inputs/scenes/seawall_paper.toml --dx $(DEMO_DX) --np $(NP) --out $(DEMO_DIR)
+	$(VENV)/bin/seawall reduce $(DEMO_DIR)
+	$(VENV)/bin/seawall plot $(DEMO_DIR)
 
 bench: setup
 	$(PY) -m pytest -m slow
