@@ -49,13 +49,6 @@ def write_run_json(scene: Scene, run_dir: Path) -> Path:
     return path
 
 
-def read_run_json(run_dir: Path) -> dict:
-    path = Path(run_dir) / RUN_JSON
-    if not path.is_file():
-        raise FileNotFoundError(f"{path} not found: is {run_dir} a run directory made by `seawall run`?")
-    return json.loads(path.read_text())
-
-
 class Progress:
     """Turns thermo lines into 'simulated time, steps/s, ETA' on a stream, every few seconds."""
 
