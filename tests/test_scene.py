@@ -72,7 +72,7 @@ def test_paper_lammps_vars(paper_scene):
     assert set(v) == set(
         "dx hfac rho0 c0 visc g xleft x0 L xtoe slope ds wall_h paddle_h ytop paddle A lambda "
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
-        "restart_every thermo_every".split())
+        "restart_every thermo_every fill".split())
     d = derived(paper_scene)
     assert v["paddle"] == "1"
     assert float(v["dt"]) == d["dt"]  # exact: repr round-trips
@@ -311,3 +311,17 @@ def test_n_steps_is_ceil(paper_scene):
     for t_end in (5.0, 12.5, 40.0):
         d = derived(paper_scene.replace(t_end=t_end))
         assert d["n_steps"] == math.ceil(t_end / d["dt"] - 1e-6)
+
+
+def test_water_column_and_explicit_probes(paper_with):
+    s = paper_with({"geometry.fill_length": 5.0, "output.probe_heights": [0.16, 0.5, 1.0]})
+    assert s.geometry.fill_length == 5.0
+    assert s.output.probe_heights == (0.16, 0.5, 1.0)
+    assert lammps_vars(s)["fill"] == "5.0"
+    assert scene_from_dict(s.to_dict()) == s  # lists round-trip
+    with pytest.raises(SceneError) as info:
+        paper_with({"geometry.fill_length": 25.0, "output.probe_heights": [0.5, 0.2]})
+    assert sorted(info.value.fields) == ["geometry.fill_length", "output.probe_heights"]
+    with pytest.raises(SceneError) as info:
+        paper_with({"output.probe_heights": [0.5, "high"]})
+    assert info.value.fields == ["output.probe_heights"]

@@ -69,8 +69,10 @@ def probe_heights(scene: Scene) -> np.ndarray:
     (y_t, y_t + wall_height).
     """
     g, spacing = scene.geometry, float(scene.output.probe_spacing)
-    n = max(1, int(math.floor(g.wall_height / spacing + 1e-9)))
     y_toe = float(bed_height(scene, x_wall(scene)))
+    if scene.output.probe_heights is not None:
+        return y_toe + np.asarray(scene.output.probe_heights, dtype=float)
+    n = max(1, int(math.floor(g.wall_height / spacing + 1e-9)))
     return y_toe + (np.arange(n) + 0.5) * spacing
 
 
@@ -133,13 +135,16 @@ def _lammps_round(v: float) -> int:
 def fluid_particles(scene: Scene) -> np.ndarray:
     """Initial fluid positions (n, 2) [m] exactly as inputs/wave.in creates them.
 
-    Columns dx apart from x0 + dx to the last one at least dx before the wall; each column a
-    vertical line dx apart from r0 above the bed (normal distance) up to the still-water level.
+    Columns dx apart from x0 + dx; each column a vertical line dx apart from r0 above the bed
+    (normal distance) up to the still-water level. A fill up to the wall ends at least dx
+    before it (the wall's LJ gap); a shorter fill (a water column) has round(fill/dx) columns,
+    so its particles stand for exactly fill_length x depth.
     """
     g, dx = scene.geometry, float(scene.resolution.dx)
     r0 = scene.walls.r0_over_dx * dx
     cosa = 1.0 / math.sqrt(1.0 + g.slope**2)
-    ncol = math.floor(g.L / dx + 1e-6) - 1
+    fill = g.L if g.fill_length is None else g.fill_length
+    ncol = math.floor((fill - (dx if fill >= g.L - 0.5 * dx else 0.0)) / dx + 1e-6)
     xc = g.x0 + dx * np.arange(1, ncol + 1)
     y1 = g.slope * np.maximum(xc - g.x_toe, 0.0) + r0 / cosa
     top = y_swl(scene) + 1e-6 * dx

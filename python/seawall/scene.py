@@ -60,7 +60,8 @@ MACH_MAX = 0.3
 # --------------------------------------------------------------------------------------------
 
 def _num(unit: str, doc: str, default: Any = dataclasses.MISSING, kind: str = "float"):
-    """A dataclass field with metadata; kind is "float", "float?" (None allowed) or "int"."""
+    """A dataclass field with metadata; kind is "float", "float?" (None allowed), "int" or
+    "floats?" (a list of numbers, or None)."""
     return field(default=default, metadata={"unit": unit, "doc": doc, "kind": kind})
 
 
@@ -68,7 +69,10 @@ def _coerce(obj) -> None:
     """In __post_init__: turn TOML/JSON integers given for float fields into floats."""
     for f in dataclasses.fields(obj):
         v = getattr(obj, f.name)
-        if f.metadata.get("kind", "").startswith("float") and type(v) is int:
+        kind = f.metadata.get("kind", "")
+        if kind == "floats?" and isinstance(v, (list, tuple)):
+            object.__setattr__(obj, f.name, tuple(float(x) if type(x) is int else x for x in v))
+        elif kind.startswith("float") and type(v) is int:
             object.__setattr__(obj, f.name, float(v))
 
 
@@ -88,6 +92,8 @@ class Geometry:
     wall_height    seawall crest height above the bed at the wall [m].
     paddle_height  paddle top above the flat bed y = 0 [m].
     headroom domain top above the still-water level [m] (splash room; a reflecting lid).
+    fill_length  the fluid fills x0 .. x0 + fill_length [m] (default L, up to the wall); a
+             shorter fill is a water column, e.g. a dam break (the rest of the tank is dry).
     """
 
     x0: float = _num("m", "paddle rest position")
@@ -99,6 +105,8 @@ class Geometry:
     headroom: float = _num("m", "domain top above the still-water level (reflecting lid)")
     x_left: float = _num("m", "tank left end wall", 0.0)
     x_toe: float | None = _num("m", "x where the bed slope starts (default x0)", None, "float?")
+    fill_length: float | None = _num("m", "fluid fills x0 .. x0 + fill_length (default L)",
+                                     None, "float?")
 
     def __post_init__(self):
         _coerce(self)
@@ -216,6 +224,8 @@ class Output:
     snapshot_interval  full-field snapshot interval [s]; 0 = none.
     restart_interval   restart-file interval [s]; 0 = none.
     thermo_interval    thermo output interval [s]; 0 = off.
+    probe_heights      explicit probe heights above the wall toe [m], increasing; default:
+                       one probe in the middle of every probe_spacing of the wall face.
     """
 
     probe_spacing: float = _num("m", "pressure probe spacing along the wall face")
@@ -223,6 +233,9 @@ class Output:
     snapshot_interval: float = _num("s", "full-field snapshot interval; 0 = none", 0.0)
     restart_interval: float = _num("s", "restart interval; 0 = none", 0.0)
     thermo_interval: float = _num("s", "thermo interval; 0 = off", 0.1)
+    probe_heights: tuple[float, ...] | None = _num(
+        "m", "explicit probe heights above the wall toe (default every probe_spacing)", None,
+        "floats?")
 
     def __post_init__(self):
         _coerce(self)
@@ -277,8 +290,9 @@ class Scene:
             obj = getattr(self, sec)
             if obj is None:
                 continue
-            out[sec] = {f.name: getattr(obj, f.name) for f in dataclasses.fields(obj)
-                        if getattr(obj, f.name) is not None}
+            out[sec] = {f.name: list(v) if isinstance(v, tuple) else v
+                        for f in dataclasses.fields(obj)
+                        if (v := getattr(obj, f.name)) is not None}
         return out
 
     def replace(self, changes: Mapping[str, Any] | None = None, /, **kw: Any) -> "Scene":
@@ -481,8 +495,13 @@ def _type_ok(kind: str, v: Any) -> str | None:
         if type(v) is int:
             return None
         return "must be an integer"
-    if v is None and kind == "float?":
+    if v is None and kind in ("float?", "floats?"):
         return None
+    if kind == "floats?":
+        if not isinstance(v, (list, tuple)) or not v:
+            return "must be a non-empty list of numbers"
+        bad = [_type_ok("float", x) for x in v]
+        return next((f"every entry {b}" for b in bad if b), None)
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         return "must be a number"
     if not math.isfinite(v):
@@ -527,7 +546,7 @@ def _validate(s: Scene) -> list[Problem]:
         for f in dataclasses.fields(cls):
             name, v = f"{sec}.{f.name}", getattr(obj, f.name)
             kind = f.metadata["kind"]
-            if v is None and kind != "float?":
+            if v is None and kind not in ("float?", "floats?"):
                 add(name, v, f"required (missing), {f.metadata['doc']} [{f.metadata['unit']}]")
                 continue
             rule = _type_ok(kind, v)
@@ -599,6 +618,18 @@ def _validate(s: Scene) -> list[Problem]:
           lambda: V("geometry.x_left") <= V("geometry.x_toe") <= xw(),
           f"must be in [geometry.x_left, x_wall = x0 + L] = [{_fmt(lambda: V('geometry.x_left'))}"
           f", {_fmt(xw)}] m", "geometry.x_left", "geometry.x0", "geometry.L")
+    check("geometry.fill_length",
+          lambda: V("geometry.fill_length") is None
+          or 0.0 < V("geometry.fill_length") <= V("geometry.L"),
+          f"must be in (0, geometry.L = {_fmt(lambda: V('geometry.L'))}] m", "geometry.L")
+    check("output.probe_heights",
+          lambda: V("output.probe_heights") is None or (
+              all(0.0 < z < V("geometry.wall_height") for z in V("output.probe_heights"))
+              and all(a < b for a, b in zip(V("output.probe_heights"),
+                                            V("output.probe_heights")[1:]))),
+          f"must increase and lie in (0, geometry.wall_height = "
+          f"{_fmt(lambda: V('geometry.wall_height'))}) m above the wall toe",
+          "geometry.wall_height")
     check("geometry.ds", lambda: V("geometry.ds") < V("geometry.wall_height"),
           f"must be < geometry.wall_height = {_fmt(lambda: V('geometry.wall_height'))} m "
           "(still water below the seawall crest)", "geometry.wall_height")
@@ -726,7 +757,7 @@ LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
-    "thermo_every",
+    "thermo_every", "fill",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -761,6 +792,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "probe_every": d["probe_every"], "probe_band": d["probe_band"],
         "snap_every": d["snapshot_every"], "restart_every": d["restart_every"],
         "thermo_every": d["thermo_every"],
+        "fill": g.fill_length if g.fill_length is not None else g.L,
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: _lmp(v) for k, v in out.items()}
