@@ -325,3 +325,13 @@ def test_water_column_and_explicit_probes(paper_with):
     with pytest.raises(SceneError) as info:
         paper_with({"output.probe_heights": [0.5, "high"]})
     assert info.value.fields == ["output.probe_heights"]
+
+
+def test_probe_band_default_and_override(paper_with):
+    s = paper_with({"resolution.dx": 0.1})
+    assert derived(s)["probe_band"] == pytest.approx(2 * 0.13 + 0.1)
+    wide = paper_with({"resolution.dx": 0.1, "output.probe_band": 0.8})
+    assert lammps_vars(wide)["probe_band"] == "0.8"
+    with pytest.raises(SceneError) as info:
+        paper_with({"resolution.dx": 0.1, "output.probe_band": 0.2})
+    assert info.value.fields == ["output.probe_band"]

@@ -55,6 +55,19 @@ def cmd_vars(args) -> int:
     return 0
 
 
+def cmd_validate(args) -> int:
+    from seawall.validation import validate
+
+    report, reports = validate(args.size, args.out, tuple(args.case) if args.case else None
+                               or ("hydrostatic", "front", "p1"))
+    for rep in reports:
+        for m in rep.metrics:
+            flag = "" if m.passed is None else ("  ok" if m.passed else "  MISSED")
+            print(f"{rep.name:12s} {m.name}: {m.value:.4g} {m.unit} (target {m.target}){flag}")
+    print(f"report: {report}")
+    return 0
+
+
 def cmd_reduce(args) -> int:
     from seawall.reduce import reduce_run
 
@@ -99,6 +112,14 @@ def build_parser() -> argparse.ArgumentParser:
     var = sub.add_parser("vars", help="print the scene as `-var NAME VALUE` for lmp -in inputs/wave.in")
     scene_options(var)
     var.set_defaults(func=cmd_vars)
+
+    val = sub.add_parser("validate", help="run the validation cases and write a report")
+    val.add_argument("--size", choices=("ci", "full"), default="ci",
+                     help="ci: coarse, minutes; full: the documented numbers")
+    val.add_argument("--out", default="runs/validation", help="output directory")
+    val.add_argument("--case", action="append", choices=("hydrostatic", "front", "p1"),
+                     help="run only this case (repeatable)")
+    val.set_defaults(func=cmd_validate)
 
     red = sub.add_parser("reduce", help="dumps of a run directory -> results.h5 (wall pressures)")
     red.add_argument("run_dir")

@@ -881,18 +881,24 @@ def load_run_json(run_dir):
 
 
 def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_threshold=0.2,
-               n_workers: int = 1):
+               n_workers: int = 1, probe_offset: float = 0.0):
     """Reduce a run directory to results.h5 (or `output`) and return its path.
 
     Reads run.json, runs :class:`WallPressure` on dump.wall.lammpstrj(.gz), reads paddle.dat
     (if present), computes the free surface from dump.snap.lammpstrj(.gz) (if present) and
-    writes everything with :func:`seawall.results.write_results`.  n_workers > 1 splits the
+    writes everything with :func:`seawall.results.write_results`.  probe_offset [m] sets the
+    probes back from the wall face into the fluid (x_wall - probe_offset): with the offset at
+    least h the Shepard sum no longer sits on the near-wall particle layer (the alpha_cut
+    estimator assumes a probe on the face, so it is not meaningful then; the file records the
+    offset as root attribute ``probe_offset``).  n_workers > 1 splits the
     wall-dump frames over that many processes (MDAnalysis multiprocessing backend; identical
     results).  Truncated dumps lose only
     their last frame; the file's root attribute ``warnings_json`` lists what was dropped.
     """
     from . import results as res
 
+    if not (math.isfinite(probe_offset) and probe_offset >= 0.0):
+        raise ValueError(f"probe_offset = {probe_offset} m must be >= 0 (a set-back from the wall)")
     run_dir = Path(run_dir)
     meta = load_run_json(run_dir)
     d = meta["derived"]
@@ -904,8 +910,11 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
     if band is not None and float(band) < 2.0 * float(d["h"]):
         warnings.append(f"probe_band {band} m is narrower than the kernel support "
                         f"{2 * float(d['h'])} m: wall sums miss particles")
-    wp = WallPressure(wall_path, d["x_wall"], d["probe_heights"], rho0=d["rho0"], c0=d["c0"],
-                      gamma=d["gamma"], h=d["h"], mass=d["mass"], dt=d["dt"], g=d["g"],
+    if band is not None and probe_offset + 2.0 * float(d["h"]) > float(band) + 1e-12:
+        warnings.append(f"probe_offset {probe_offset} m + support 2h reaches beyond the dump "
+                        f"band {band} m: sums miss particles (widen output.probe_band)")
+    wp = WallPressure(wall_path, d["x_wall"] - probe_offset, d["probe_heights"], rho0=d["rho0"],
+                      c0=d["c0"], gamma=d["gamma"], h=d["h"], mass=d["mass"], dt=d["dt"], g=d["g"],
                       kernel=kernel, alpha_cut=alpha_cut, wet_threshold=wet_threshold,
                       y_swl=d["y_swl"], y_wall_toe=d["y_wall_toe"])
     if n_workers > 1 and wp._trajectory.n_frames >= n_workers:
@@ -937,6 +946,7 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
     out = Path(output) if output is not None else run_dir / RESULTS_H5
     attrs = dict(wp.results.parameters)
     attrs["wall_dump"] = wall_path.name
+    attrs["probe_offset"] = float(probe_offset)
     attrs["n_frames"] = int(wp.n_frames)
     res.write_results(out, wall=wp.results, paddle=paddle, surface=surface,
                       scene=meta.get("scene", {}), run_versions=meta.get("versions", {}),

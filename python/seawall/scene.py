@@ -226,6 +226,9 @@ class Output:
     thermo_interval    thermo output interval [s]; 0 = off.
     probe_heights      explicit probe heights above the wall toe [m], increasing; default:
                        one probe in the middle of every probe_spacing of the wall face.
+    probe_band         width [m] of the band of fluid in front of the wall written to the
+                       near-wall dump; default 2h + dx (the kernel support of a probe on the
+                       wall face); wider to evaluate probes set back from the wall.
     """
 
     probe_spacing: float = _num("m", "pressure probe spacing along the wall face")
@@ -236,6 +239,8 @@ class Output:
     probe_heights: tuple[float, ...] | None = _num(
         "m", "explicit probe heights above the wall toe (default every probe_spacing)", None,
         "floats?")
+    probe_band: float | None = _num("m", "near-wall dump band width (default 2h + dx)", None,
+                                    "float?")
 
     def __post_init__(self):
         _coerce(self)
@@ -630,6 +635,11 @@ def _validate(s: Scene) -> list[Problem]:
           f"must increase and lie in (0, geometry.wall_height = "
           f"{_fmt(lambda: V('geometry.wall_height'))}) m above the wall toe",
           "geometry.wall_height")
+    check("output.probe_band",
+          lambda: V("output.probe_band") is None
+          or V("output.probe_band") >= 2.0 * V("resolution.h_over_dx") * V("resolution.dx"),
+          "must be >= the kernel support 2h = 2 h_over_dx dx (a probe on the wall sums over it)",
+          "resolution.h_over_dx", "resolution.dx")
     check("geometry.ds", lambda: V("geometry.ds") < V("geometry.wall_height"),
           f"must be < geometry.wall_height = {_fmt(lambda: V('geometry.wall_height'))} m "
           "(still water below the seawall crest)", "geometry.wall_height")
@@ -749,7 +759,7 @@ def derived(scene: Scene) -> dict[str, float | int]:
         "restart_every": _steps(o.restart_interval, dt),
         "thermo_every": _steps(o.thermo_interval, dt),
         "n_steps": math.ceil(t.t_end / dt * (1.0 - 1e-9)),
-        "probe_band": 2.0 * h + r.dx,
+        "probe_band": o.probe_band if o.probe_band is not None else 2.0 * h + r.dx,
     }
 
 

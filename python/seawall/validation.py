@@ -1,0 +1,361 @@
+"""Validation against experiments and theory: `seawall validate [--size ci|full]`.
+
+Cases (each a scene file that models only what it needs):
+  hydrostatic   tank at rest, wall pressure vs rho0 g (H - z), kinetic energy decay
+  front         dam break, surge front x/a vs T = t sqrt(2g/a) against Martin & Moyce (1952)
+  p1            dam break (Zhou 1999 / Buchner 2002), wall pressure P1 against Buchner
+  goda          our Goda (2000) implementation against published check values
+
+Every wall-pressure metric is reported for several estimators: the paper's eq. (8) with
+alpha_cut at the wall face, and the Shepard estimator on the face and set back from it by h
+and 2h (the near-wall particle layer carries an alternating pressure, so a probe on the face
+reads it; set back, the kernel averages several layers). The report is Markdown with PNGs, the
+reduced HDF5 of every run sits in its run directory.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from seawall.lammps import parse_thermo
+from seawall.pipeline import run_scene
+from seawall.reduce import reduce_run
+from seawall.results import read_results
+from seawall.runtime import repo_root
+from seawall.scene import Scene, derived, load_scene
+from seawall import geometry, waves
+
+# particle spacing [m] per case and size; "full" gives the documented numbers
+SIZES = {
+    "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8)},
+    "full": {"hydrostatic": (0.01, 10.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8)},
+}
+# (dx [m], t_end [s]); averaging window of the hydrostatic case: the last AVERAGE_LAST s
+AVERAGE_LAST = {"ci": 1.0, "full": 2.0}
+OFFSETS_H = (0.0, 1.0, 2.0)  # Shepard probe set-backs in units of h
+
+
+@dataclass(frozen=True)
+class Metric:
+    name: str
+    value: float
+    unit: str
+    target: str = ""          # e.g. "<= 5 %"; empty: reported, no target
+    passed: bool | None = None
+
+    def __post_init__(self):
+        object.__setattr__(self, "value", float(self.value))
+        if self.passed is not None:
+            object.__setattr__(self, "passed", bool(self.passed))
+
+
+@dataclass
+class CaseReport:
+    name: str
+    title: str
+    scene: str
+    dx: float | None = None
+    particles: int | None = None
+    wall_time: float | None = None  # s
+    metrics: list[Metric] = field(default_factory=list)
+    figures: list[Path] = field(default_factory=list)
+    run_dir: Path | None = None
+    notes: list[str] = field(default_factory=list)
+
+
+def data_rows(name: str) -> np.ndarray:
+    """A reference CSV of python/seawall/data (comment lines '#'), as a float array."""
+    text = resources.files("seawall.data").joinpath(name).read_text()
+    lines = [line for line in text.splitlines() if line.strip() and not line.startswith("#")]
+    return np.array([[float(v) for v in row] for row in csv.reader(lines[1:])])
+
+
+def scene_file(name: str) -> Path:
+    return repo_root() / "inputs" / "scenes" / f"{name}.toml"
+
+
+def _run(scene: Scene, run_dir: Path) -> tuple[Path, float]:
+    start = time.perf_counter()
+    run_scene(scene, run_dir)
+    return run_dir, time.perf_counter() - start
+
+
+def _reduce_variants(run_dir: Path, h: float) -> dict[str, Path]:
+    """results.h5 for eq. (8) on the face and Shepard at the OFFSETS_H set-backs."""
+    out = {}
+    for k in OFFSETS_H:
+        label = f"shepard_{k:g}h"
+        out[label] = reduce_run(run_dir, run_dir / f"results_{label}.h5", probe_offset=k * h)
+    out["alpha"] = out["shepard_0h"]  # same file, the alpha_cut columns
+    return out
+
+
+def _pressure(res, label: str) -> np.ndarray:
+    key = "wall/pressure_alpha" if label == "alpha" else "wall/pressure_shepard"
+    return np.asarray(res[key])
+
+
+def _label(label: str) -> str:
+    return "eq. (8) alpha_cut = 2 on the face" if label == "alpha" else \
+        f"Shepard, {label.split('_')[1].replace('h', ' h')} from the face"
+
+
+# ------------------------------------------------------------------------------------------
+# hydrostatic tank
+# ------------------------------------------------------------------------------------------
+
+def hydrostatic(size: str, out_dir: Path) -> CaseReport:
+    dx, t_end = SIZES[size]["hydrostatic"]
+    base = load_scene(scene_file("tank_hydrostatic"))
+    h = base.resolution.h_over_dx * dx
+    scene = base.replace({"resolution.dx": dx, "time.t_end": t_end,
+                          "output.probe_band": 4.0 * h + dx})
+    d = derived(scene)
+    run_dir, wall = _run(scene, out_dir / "hydrostatic")
+    rep = CaseReport("hydrostatic", "Hydrostatic tank (no paddle)", "tank_hydrostatic.toml", dx,
+                     geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    H = scene.geometry.ds
+    rho_g = scene.fluid.rho0 * scene.fluid.g
+    window = AVERAGE_LAST[size]
+    profiles = {}
+    for label, path in _reduce_variants(run_dir, h).items():
+        res = read_results(path)
+        t = np.asarray(res["wall/time"])
+        z = np.asarray(res["wall/z"]) - d["y_wall_toe"]
+        keep = z <= H - 2.0 * h  # the top 2h: the free-surface kernel deficit
+        mean = np.nanmean(_pressure(res, label)[t >= t[-1] - window], axis=0)
+        exact = rho_g * (H - z)
+        err = np.abs(mean - exact)[keep] / (rho_g * H)
+        profiles[label] = (z, mean)
+        rep.metrics.append(Metric(f"max |p - rho g (H - z)| / rho g H, {_label(label)}",
+                                  100 * float(np.nanmax(err)), "%", "< 3 %",
+                                  bool(np.nanmax(err) < 0.03)))
+    (thermo,) = parse_thermo((run_dir / "log.lammps").read_text())
+    tt, ke = np.asarray(thermo["Time"]), np.asarray(thermo["KinEng"])
+    first = ke[(tt > 0) & (tt <= 0.2 * t_end)].mean()
+    last = ke[tt >= 0.8 * t_end].mean()
+    rep.metrics.append(Metric("kinetic energy, mean of the last 20 % / first 20 % of the run",
+                              float(last / first), "-", "< 1 (decays)", bool(last < first)))
+    rep.figures.append(_plot_profiles(out_dir / "hydrostatic_profile.png", profiles, rho_g, H,
+                                      f"Hydrostatic tank, mean of the last {window:g} s"))
+    return rep
+
+
+def _plot_profiles(path: Path, profiles, rho_g: float, H: float, title: str) -> Path:
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 5))
+    zz = np.linspace(0, H, 50)
+    ax.plot(rho_g * (H - zz) / 1000, zz, "k:", label="rho0 g (H - z)")
+    for label, (z, p) in profiles.items():
+        ax.plot(p / 1000, z, ".-", label=_label(label))
+    ax.set_xlabel("p [kPa]")
+    ax.set_ylabel("z above the bed [m]")
+    ax.set_title(title)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+# ------------------------------------------------------------------------------------------
+# dam break: surge front (Martin & Moyce) and wall pressure P1 (Buchner)
+# ------------------------------------------------------------------------------------------
+
+def front_position(run_dir: Path, scene: Scene) -> tuple[np.ndarray, np.ndarray]:
+    """(t [s], x_front - x0 [m]) from the thermo column c_xfront (foremost fluid particle,
+    plus dx/2: the edge of its volume)."""
+    (thermo,) = parse_thermo((run_dir / "log.lammps").read_text())
+    t = np.asarray(thermo["Time"])
+    x = np.asarray(thermo["c_xfront"]) + 0.5 * scene.resolution.dx - scene.geometry.x0
+    return t, x
+
+
+def dambreak_front(size: str, out_dir: Path) -> CaseReport:
+    dx, t_end = SIZES[size]["front"]
+    scene = load_scene(scene_file("dambreak_martin_moyce")).replace(
+        {"resolution.dx": dx, "time.t_end": t_end})
+    run_dir, wall = _run(scene, out_dir / "front")
+    a, g = scene.geometry.fill_length, scene.fluid.g
+    t, x = front_position(run_dir, scene)
+    T, Z = t * math.sqrt(2 * g / a), x / a
+    ref = data_rows("ocellaris_martin_moyce_table2_surge_front.csv")
+    sel = ref[:, 0] <= 3.0
+    Zs = np.interp(ref[sel, 0], T, Z)
+    err = float(np.mean(np.abs(Zs - ref[sel, 1]) / ref[sel, 1]))
+    rep = CaseReport("front", "Dam-break surge front vs Martin & Moyce (1952)",
+                     "dambreak_martin_moyce.toml", dx, geometry.particle_counts(scene)["total"],
+                     wall, run_dir=run_dir)
+    rep.metrics.append(Metric("mean |Z - Z_exp| / Z_exp over T <= 3", 100 * err, "%", "<= 5 %",
+                              err <= 0.05))
+    rep.metrics.append(Metric("a / dx", a / dx, "-"))
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.plot(T, Z, label=f"SPH, a/dx = {a / dx:g}")
+    ax.plot(ref[:, 0], ref[:, 1], "ko", label="Martin & Moyce (1952), n^2 = 2")
+    ax.set_xlim(0, max(3.5, float(ref[:, 0].max())))
+    ax.set_ylim(1, 4.5)
+    ax.set_xlabel("T = t sqrt(2g/a) [-]")
+    ax.set_ylabel("Z = x_front / a [-]")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    rep.figures.append(out_dir / "front_martin_moyce.png")
+    fig.savefig(rep.figures[-1], dpi=110)
+    plt.close(fig)
+    return rep
+
+
+def first_rise(t: np.ndarray, p: np.ndarray, level: float = 0.1) -> float:
+    """First time the series exceeds `level` (linear interpolation; NaN = 0)."""
+    p = np.nan_to_num(p, nan=0.0)
+    above = np.flatnonzero(p > level)
+    if len(above) == 0:
+        return float("nan")
+    i = above[0]
+    if i == 0:
+        return float(t[0])
+    return float(t[i - 1] + (level - p[i - 1]) * (t[i] - t[i - 1]) / (p[i] - p[i - 1]))
+
+
+def dambreak_p1(size: str, out_dir: Path) -> CaseReport:
+    dx, t_end = SIZES[size]["p1"]
+    base = load_scene(scene_file("dambreak_buchner"))
+    h = base.resolution.h_over_dx * dx
+    scene = base.replace({"resolution.dx": dx, "time.t_end": t_end,
+                          "output.probe_band": 4.0 * h + dx})
+    run_dir, wall = _run(scene, out_dir / "p1")
+    H, g, rho = scene.geometry.ds, scene.fluid.g, scene.fluid.rho0
+    ref = data_rows("trixi_buchner2002_P1_pressure.csv")
+    rise_exp = first_rise(ref[:, 0], ref[:, 1])
+    plateau = (ref[:, 0] >= 3) & (ref[:, 0] <= 5)
+    plateau_exp = float(ref[plateau, 1].mean())
+    rep = CaseReport("p1", "Dam break, wall pressure P1 vs Buchner (2002)", "dambreak_buchner.toml",
+                     dx, geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    rep.notes.append(f"experiment: first rise above p/(rho g H) = 0.1 at t sqrt(g/H) = "
+                     f"{rise_exp:.3f}; plateau mean (3 <= t sqrt(g/H) <= 5) = {plateau_exp:.3f}")
+    t_front, x_front = front_position(run_dir, scene)
+    t_hit = np.interp(scene.geometry.L - 1.5 * dx, x_front, t_front) * math.sqrt(g / H)
+    rep.notes.append(f"SPH front reaches the wall at t sqrt(g/H) = {t_hit:.3f}")
+    series = {}
+    for label, path in _reduce_variants(run_dir, h).items():
+        res = read_results(path)
+        ts = np.asarray(res["wall/time"]) * math.sqrt(g / H)
+        p = _pressure(res, label)[:, 0] / (rho * g * H)
+        series[label] = (ts, p)
+        rise = first_rise(ts, p)
+        rise_err = abs(rise - rise_exp) / rise_exp
+        rep.metrics.append(Metric(f"first rise time error, {_label(label)}", 100 * rise_err, "%",
+                                  "within 5 %", bool(rise_err <= 0.05)))
+        sel = (ts >= 3) & (ts <= 5)
+        mean = float(np.nanmean(np.where(np.isfinite(p[sel]), p[sel], 0.0)))
+        pl_err = abs(mean - plateau_exp) / plateau_exp
+        rep.metrics.append(Metric(f"plateau mean error (p/rho g H = {mean:.3f}), {_label(label)}",
+                                  100 * pl_err, "%", "within 15 %", bool(pl_err <= 0.15)))
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(ref[:, 0], ref[:, 1], "k.", ms=4, label="Buchner (2002), P1")
+    for label, (ts, p) in series.items():
+        ax.plot(ts, p, lw=0.8, label=_label(label))
+    ax.set_xlim(1.5, 7.5)
+    ax.set_ylim(-0.5, 2.0)
+    ax.set_xlabel("t sqrt(g/H) [-]")
+    ax.set_ylabel("p / (rho g H) [-]")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    rep.figures.append(out_dir / "p1_buchner.png")
+    fig.savefig(rep.figures[-1], dpi=110)
+    plt.close(fig)
+    return rep
+
+
+# ------------------------------------------------------------------------------------------
+# Goda (2000): the implementation against published check values
+# ------------------------------------------------------------------------------------------
+
+def goda_reference() -> CaseReport:
+    rep = CaseReport("goda", "Goda (2000) p1 and linear wavelengths vs published checks",
+                     "(no run)")
+    rows = data_rows("deltares_goda_p1_check.csv")
+    worst = 0.0
+    for HD, Hsi, T, beta, hs, d, cota, rho, expected in rows:
+        p = waves.goda(wave_height=HD, period=T, depth=hs, d=d, depth_breaking=hs + 5 * Hsi / cota,
+                       beta_deg=beta, rho=rho, g=9.81)
+        worst = max(worst, abs(p.p1 / 1000 - expected))
+    rep.metrics.append(Metric("max |p1 - p1_ref| over 4 Deltares cases", worst, "kPa",
+                              "<= 0.1 kPa", worst <= 0.1))
+    worst_l = max(abs(waves.wavelength(T, h, g) - L)
+                  for T, h, g, L in data_rows("deltares_goda_wavelength_check.csv"))
+    rep.metrics.append(Metric("max |L - L_table| over 5 Goda table entries", worst_l, "m",
+                              "<= 0.01 m (2 decimals)", worst_l <= 0.01))
+    rep.notes.append("the seawall-vs-Goda comparison of a simulated non-breaking wave is not "
+                     "done yet (needs the regular-wave paddle scene)")
+    return rep
+
+
+# ------------------------------------------------------------------------------------------
+# the report
+# ------------------------------------------------------------------------------------------
+
+CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1}
+
+
+def write_report(reports: list[CaseReport], path: Path, size: str) -> Path:
+    lines = [f"# Validation report (size `{size}`)", "",
+             "Regenerate: `seawall validate --size " + size + "`.", ""]
+    for rep in reports:
+        lines += [f"## {rep.title}", ""]
+        facts = [f"scene `{rep.scene}`"]
+        if rep.dx is not None:
+            facts.append(f"dx = {rep.dx:g} m")
+        if rep.particles is not None:
+            facts.append(f"{rep.particles} particles")
+        if rep.wall_time is not None:
+            facts.append(f"wall time {rep.wall_time:.0f} s (run + reductions)")
+        lines += [", ".join(facts), "", "| metric | value | target | met |", "| --- | --- | --- | --- |"]
+        for m in rep.metrics:
+            met = "" if m.passed is None else ("yes" if m.passed else "**no**")
+            lines.append(f"| {m.name} | {m.value:.4g} {m.unit} | {m.target} | {met} |")
+        lines.append("")
+        lines += [f"- {n}" for n in rep.notes]
+        lines += [f"![{f.stem}]({f.name})" for f in rep.figures]
+        lines.append("")
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
+             cases: tuple[str, ...] = tuple(CASES)) -> tuple[Path, list[CaseReport]]:
+    """Run the cases at `size`, write report.md + PNGs + summary.json into out_dir."""
+    if size not in SIZES:
+        raise ValueError(f"size = {size!r} must be one of {sorted(SIZES)}")
+    unknown = [c for c in cases if c not in CASES]
+    if unknown:
+        raise ValueError(f"unknown validation case(s) {unknown}; known: {sorted(CASES)}")
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    reports = []
+    for name in cases:
+        start = time.perf_counter()
+        rep = CASES[name](size, out_dir)
+        rep.wall_time = time.perf_counter() - start
+        reports.append(rep)
+    reports.append(goda_reference())
+    summary = {r.name: {"dx": r.dx, "particles": r.particles, "wall_time_s": r.wall_time,
+                        "metrics": [m.__dict__ for m in r.metrics], "notes": r.notes}
+               for r in reports}
+    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return write_report(reports, out_dir / "report.md", size), reports

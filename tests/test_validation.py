@@ -1,0 +1,62 @@
+"""`seawall validate --size ci`: every case runs and reports; targets asserted where the coarse
+size meets them, stated looser bounds where it does not (see the report for the reasons)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from seawall.validation import validate
+
+
+@pytest.fixture(scope="module")
+def ci(tmp_path_factory):
+    out = tmp_path_factory.mktemp("validation")
+    report, reports = validate("ci", out)
+    return out, report, {r.name: r for r in reports}
+
+
+def metric(rep, start: str):
+    (m,) = [m for m in rep.metrics if m.name.startswith(start)]
+    return m
+
+
+def test_report_and_summary_are_written(ci):
+    out, report, reports = ci
+    text = report.read_text()
+    for title in ("Hydrostatic tank", "surge front", "P1", "Goda"):
+        assert title in text
+    summary = json.loads((out / "summary.json").read_text())
+    assert set(summary) == {"hydrostatic", "front", "p1", "goda"}
+    for rep in reports.values():
+        for fig in rep.figures:
+            assert fig.stat().st_size > 10_000
+        if rep.run_dir is not None:
+            assert (rep.run_dir / "results.h5").is_file() or list(rep.run_dir.glob("results_*.h5"))
+
+
+def test_front_meets_the_martin_moyce_target(ci):
+    assert metric(ci[2]["front"], "mean |Z").value <= 5.0
+
+
+def test_goda_implementation_meets_the_published_checks(ci):
+    goda = ci[2]["goda"]
+    assert all(m.passed for m in goda.metrics)
+
+
+def test_hydrostatic_tank_settles(ci):
+    hydro = ci[2]["hydrostatic"]
+    assert metric(hydro, "kinetic energy").value < 0.05  # decays by > 20x after the start
+    # the 3 % target is missed at this size: the best estimator (Shepard 2h off the face) is
+    # measured at 33 %, from the bed-wall corner probe; bound it so a regression shows
+    best = min(m.value for m in hydro.metrics if m.name.startswith("max |p"))
+    assert best < 40.0
+
+
+def test_p1_reported_for_every_estimator(ci):
+    p1 = ci[2]["p1"]
+    rises = [m for m in p1.metrics if m.name.startswith("first rise")]
+    assert len(rises) == 4
+    # missed at this size (the SPH front arrives ~20 % late, see the report): stated bound
+    assert min(m.value for m in rises) < 30.0
