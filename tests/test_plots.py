@@ -74,3 +74,13 @@ def test_fig6_snapshot_at_a_time(run_dir, tmp_path):
     plots.plot_run(run_dir)
     path = plots.fig6_snapshot(run_dir, tmp_path / "f6.png", time=0.02)
     _png_ok(path)
+
+
+def test_profile_frames_take_the_end_time_within_one_dump_interval():
+    from seawall.plots import profile_frames
+
+    times = np.arange(0, 8060) * 0.004964  # a 40 s run dumped every 63 steps: last 39.99
+    assert times[-1] < 40.0 - 0.5 * 0.004964
+    picked = profile_frames(times, (10, 20, 30, 40))
+    assert len(picked) == 4 and picked[-1] == len(times) - 1
+    assert profile_frames(times, (50,)) == [len(times) - 1]  # beyond the run: the last frame

@@ -3,6 +3,7 @@
 A run directory holds everything needed to reduce, plot, resume or audit a run:
     run.json         {"scene": resolved scene, "derived": SI numbers, "lammps_vars": the -var
                      values passed to wave.in, "versions": packages, plugin hash, git revision}
+    wave.in          the copy of inputs/wave.in this run executed
     resolved.vars    every value wave.in actually used
     log.lammps, lammps.out, dump.wall.lammpstrj, dump.snap.lammpstrj, paddle.dat, restarts
 """
@@ -10,6 +11,7 @@ A run directory holds everything needed to reduce, plot, resume or audit a run:
 from __future__ import annotations
 
 import json
+import shutil
 import sys
 import time
 from collections.abc import Callable
@@ -106,6 +108,10 @@ def run_scene(scene: Scene, run_dir: Path | str, *, np: int | None = None,
     run_dir.mkdir(parents=True, exist_ok=True)
     write_run_json(scene, run_dir)
     ranks = scene.run.ranks if np is None else np
-    result = run_lammps(input=wave_input(), cwd=run_dir, np=ranks, variables=lammps_vars(scene),
+    # LAMMPS reads its input lazily, line by line: run a private copy, so editing
+    # inputs/wave.in during a long run cannot derail it (and the run keeps its exact input)
+    script = run_dir / "wave.in"
+    shutil.copyfile(wave_input(), script)
+    result = run_lammps(input=script, cwd=run_dir, np=ranks, variables=lammps_vars(scene),
                         on_line=progress, timeout=timeout)
     return RunResult(run_dir=run_dir, lammps=result)

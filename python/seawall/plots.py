@@ -102,16 +102,17 @@ def fig6_snapshot(run_dir, path, time: float = 20.0, res=None) -> Path:
 def profile_frames(times, wanted=PAPER_TIMES):
     """Indices of the frames nearest the `wanted` times that lie within the run.
 
-    A wanted time counts if it is within half a frame interval of [times[0], times[-1]];
-    duplicates are dropped; if none fits, the last frame alone.
+    A wanted time counts if it is within one frame interval of [times[0], times[-1]] (dumps
+    land on multiples of the dump interval, so the run's end time itself may fall up to one
+    interval after the last frame); duplicates are dropped; if none fits, the last frame alone.
     """
     times = np.asarray(times, dtype=float)
     if times.size == 0:
         return []
-    half = 0.5 * (np.median(np.diff(times)) if times.size > 1 else 0.0)
+    tol = np.median(np.diff(times)) if times.size > 1 else 0.0
     picked = []
     for t in wanted:
-        if times[0] - half <= t <= times[-1] + half:
+        if times[0] - tol <= t <= times[-1] + tol:
             k = _nearest(times, t)
             if k not in picked:
                 picked.append(k)
