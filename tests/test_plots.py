@@ -79,7 +79,7 @@ def test_fig6_snapshot_at_a_time(run_dir, tmp_path):
 def test_profile_frames_take_the_end_time_within_one_dump_interval():
     from seawall.plots import profile_frames
 
-    times = np.arange(0, 8060) * 0.004964  # a 40 s run dumped every 63 steps: last 39.99
+    times = np.arange(0, 8058) * 0.004964  # a 40 s run dumped every 63 steps: last 39.997 s
     assert times[-1] < 40.0 - 0.5 * 0.004964
     picked = profile_frames(times, (10, 20, 30, 40))
     assert len(picked) == 4 and picked[-1] == len(times) - 1
