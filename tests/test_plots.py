@@ -79,8 +79,8 @@ def test_fig6_snapshot_at_a_time(run_dir, tmp_path):
 def test_profile_frames_take_the_end_time_within_one_dump_interval():
     from seawall.plots import profile_frames
 
-    times = np.arange(0, 8058) * 0.004964  # a 40 s run dumped every 63 steps: last 39.997 s
-    assert times[-1] < 40.0 - 0.5 * 0.004964
+    times = np.arange(0, 8059) * 63 * 7.878787878787879e-05  # the demo: every 63 steps, last 39.997 s
+    assert times[-1] < 40.0 - 0.5 * (times[1] - times[0])
     picked = profile_frames(times, (10, 20, 30, 40))
     assert len(picked) == 4 and picked[-1] == len(times) - 1
     assert profile_frames(times, (50,)) == [len(times) - 1]  # beyond the run: the last frame
