@@ -11,6 +11,19 @@ def new_lammps():
     return open_lammps(["-log", "none", "-screen", "none", "-nocite"])
 
 
+def box_2d(lmp, xlo: float, xhi: float, ylo: float, yhi: float, ntypes: int) -> None:
+    """A 2D SI box with atom_style sph (atom map on), fixed x/y walls, periodic z."""
+    lmp.commands_string(f"""
+        dimension 2
+        units si
+        atom_style sph
+        atom_modify map array
+        boundary f f p
+        region box block {xlo} {xhi} {ylo} {yhi} -0.1 0.1
+        create_box {ntypes} box
+    """)
+
+
 def positions_by_id(lmp) -> np.ndarray:
     """Owned atom positions [natoms, 3] sorted by atom id (serial runs)."""
     ids = np.array(lmp.numpy.extract_atom("id"), copy=True)

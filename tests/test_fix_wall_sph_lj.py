@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from lmp_util import forces_by_id, new_lammps, positions_by_id
+from lmp_util import box_2d, forces_by_id, new_lammps, positions_by_id
 
 R0 = 0.1        # LJ range [m]
 SPACING = 0.05  # boundary particle spacing [m] = r0 / 2
@@ -15,14 +15,8 @@ SPEED = 5.0     # the paper paddle's peak speed A omega [m/s]
 
 def wall_scene(lmp, dt: float, extra_fluid: list[tuple[float, float]] = ()) -> None:
     """A line of boundary particles (type 2) along y = 0, fluid particles (type 1) above."""
+    box_2d(lmp, -3, 3, -1, 2, 2)
     lmp.commands_string(f"""
-        dimension 2
-        units si
-        atom_style sph
-        atom_modify map array
-        boundary f f p
-        region box block -3 3 -1 2 -0.1 0.1
-        create_box 2 box
         mass * 1.0
         timestep {dt}
         pair_style zero {1.2 * R0}
@@ -102,14 +96,8 @@ def test_boundary_force_is_minus_force_on_fluid():
 def test_force_law_matches_monaghan_form():
     """One pair at r = 0.6 r0 straight above a boundary particle: F = m D [(r0/r)^12 - (r0/r)^4] / r."""
     lmp = new_lammps()
+    box_2d(lmp, -1, 1, -1, 1, 2)
     lmp.commands_string(f"""
-        dimension 2
-        units si
-        atom_style sph
-        atom_modify map array
-        boundary f f p
-        region box block -1 1 -1 1 -0.1 0.1
-        create_box 2 box
         mass 1 2.5
         mass 2 1.0
         pair_style zero {1.2 * R0}

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from lmp_util import new_lammps, positions_by_id, sim_time
+from lmp_util import box_2d, new_lammps, positions_by_id, sim_time
 
 from seawall.paddle import paddle_position, paddle_velocity
 
@@ -14,14 +14,8 @@ Y = np.array([0.0, 0.5, 1.0, 1.5])
 
 
 def setup_paddle(lmp, dt: float, fix_args: str = "") -> None:
+    box_2d(lmp, -2, 6, -1, 3, 1)
     lmp.commands_string(f"""
-        dimension 2
-        units si
-        atom_style sph
-        atom_modify map array
-        boundary f f p
-        region box block -2 6 -1 3 -0.1 0.1
-        create_box 1 box
         mass 1 1.0
         timestep {dt}
     """)

@@ -3,16 +3,9 @@
 from __future__ import annotations
 
 import pytest
-from lmp_util import new_lammps
+from lmp_util import box_2d, new_lammps
 
 BASE = """
-dimension 2
-units si
-atom_style sph
-atom_modify map array
-boundary f f p
-region box block -1 1 -1 1 -0.1 0.1
-create_box 2 box
 mass * 1.0
 create_atoms 1 single 0.0 0.05 0.0 units box
 create_atoms 2 single 0.0 0.0 0.0 units box
@@ -24,6 +17,7 @@ group bound type 2
 def error_of(*commands: str) -> str:
     lmp = new_lammps()
     try:
+        box_2d(lmp, -1, 1, -1, 1, 2)
         lmp.commands_string(BASE)
         with pytest.raises(Exception) as info:
             for c in commands:

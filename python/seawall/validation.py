@@ -82,6 +82,17 @@ def scene_file(name: str) -> Path:
     return repo_root() / "inputs" / "scenes" / f"{name}.toml"
 
 
+def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False) -> Scene:
+    """The case's scene at the size's dx and t_end; wide_band: dump fluid out to 4h + dx from
+    the wall, enough for probes set back from the face by up to 2h."""
+    dx, t_end = SIZES[size][case]
+    base = load_scene(scene_file(scene_name))
+    changes = {"resolution.dx": dx, "time.t_end": t_end}
+    if wide_band:
+        changes["output.probe_band"] = 4.0 * base.resolution.h_over_dx * dx + dx
+    return base.replace(changes)
+
+
 def _run(scene: Scene, run_dir: Path) -> tuple[Path, float]:
     start = time.perf_counter()
     run_scene(scene, run_dir)
@@ -113,12 +124,9 @@ def _label(label: str) -> str:
 # ------------------------------------------------------------------------------------------
 
 def hydrostatic(size: str, out_dir: Path) -> CaseReport:
-    dx, t_end = SIZES[size]["hydrostatic"]
-    base = load_scene(scene_file("tank_hydrostatic"))
-    h = base.resolution.h_over_dx * dx
-    scene = base.replace({"resolution.dx": dx, "time.t_end": t_end,
-                          "output.probe_band": 4.0 * h + dx})
+    scene = case_scene("hydrostatic", "tank_hydrostatic", size, wide_band=True)
     d = derived(scene)
+    dx, t_end, h = scene.resolution.dx, scene.time.t_end, d["h"]
     run_dir, wall = _run(scene, out_dir / "hydrostatic")
     rep = CaseReport("hydrostatic", "Hydrostatic tank (no paddle)", "tank_hydrostatic.toml", dx,
                      geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
@@ -182,9 +190,8 @@ def front_position(run_dir: Path, scene: Scene) -> tuple[np.ndarray, np.ndarray]
 
 
 def dambreak_front(size: str, out_dir: Path) -> CaseReport:
-    dx, t_end = SIZES[size]["front"]
-    scene = load_scene(scene_file("dambreak_martin_moyce")).replace(
-        {"resolution.dx": dx, "time.t_end": t_end})
+    scene = case_scene("front", "dambreak_martin_moyce", size)
+    dx = scene.resolution.dx
     run_dir, wall = _run(scene, out_dir / "front")
     a, g = scene.geometry.fill_length, scene.fluid.g
     t, x = front_position(run_dir, scene)
@@ -230,11 +237,8 @@ def first_rise(t: np.ndarray, p: np.ndarray, level: float = 0.1) -> float:
 
 
 def dambreak_p1(size: str, out_dir: Path) -> CaseReport:
-    dx, t_end = SIZES[size]["p1"]
-    base = load_scene(scene_file("dambreak_buchner"))
-    h = base.resolution.h_over_dx * dx
-    scene = base.replace({"resolution.dx": dx, "time.t_end": t_end,
-                          "output.probe_band": 4.0 * h + dx})
+    scene = case_scene("p1", "dambreak_buchner", size, wide_band=True)
+    dx, h = scene.resolution.dx, derived(scene)["h"]
     run_dir, wall = _run(scene, out_dir / "p1")
     H, g, rho = scene.geometry.ds, scene.fluid.g, scene.fluid.rho0
     ref = data_rows("trixi_buchner2002_P1_pressure.csv")
