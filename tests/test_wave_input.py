@@ -83,3 +83,21 @@ def test_lammps_particles_are_exactly_the_python_geometry(two_runs):
         np.testing.assert_allclose(order(got), order(xy), rtol=0, atol=1e-7)  # dump has 9 digits
     counts = geometry.particle_counts(scene)
     assert counts["total"] == len(snap["id"])
+
+
+def test_scene_without_paddle_or_snapshots_emits_no_such_commands(tmp_path):
+    """Model only what the scene requires: the tank has no paddle and asks for no snapshots."""
+    scene = load_scene(SCENES / "tank_hydrostatic.toml")
+    assert lammps_vars(scene)["paddle"] == "0" and lammps_vars(scene)["snap_every"] == "0"
+    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+               variables={**lammps_vars(scene), "run_steps": 5}, timeout=120)
+    executed = (tmp_path / "log.lammps").read_text().splitlines()
+    assert not [line for line in executed if line.startswith(("fix pad ", "fix padout "))]
+    assert not [line for line in executed if line.startswith("dump snap ")]
+    assert any(line.startswith("dump    wall ") or line.startswith("dump wall ") for line in executed)
+    assert not (tmp_path / "paddle.dat").exists() and not (tmp_path / "dump.snap.lammpstrj").exists()
+    # the paddle column is a fixed wall (type 2), and type 3 is empty
+    counts = geometry.particle_counts(scene)
+    assert counts["paddle"] == 0
+    log = "\n".join(executed)
+    assert f"{counts['walls']} atoms in group walls" in log and "0 atoms in group paddle" in log
