@@ -5,6 +5,7 @@
 
 #include "lammpsplugin.h"
 
+#include "fix_sph_guard.h"
 #include "fix_wall_sph_lj.h"
 #include "fix_wave_paddle.h"
 
@@ -24,6 +25,11 @@ static void *wall_sph_lj_creator(void *lmp, int argc, char **argv)
   return new FixWallSPHLJ(static_cast<LAMMPS *>(lmp), argc, argv);
 }
 
+static void *sph_guard_creator(void *lmp, int argc, char **argv)
+{
+  return new FixSPHGuard(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
@@ -41,5 +47,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/sph/lj";
   plugin.info = "seawall: Lennard-Jones-like repulsive boundary particles (eq. 5, Monaghan 1994)";
   plugin.creator.v2 = &wall_sph_lj_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/guard";
+  plugin.info = "seawall: stop a run on NaN, lost atoms, penetration, density or speed bounds";
+  plugin.creator.v2 = &sph_guard_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -1,0 +1,373 @@
+/* ----------------------------------------------------------------------
+   fix sph/guard
+
+   Every N steps (and at the start of each run) checks the owned atoms of
+   the fix group and stops the run with error->all when one of them
+
+     nonfinite  has a NaN or inf in x, v or rho,
+     lost       is gone (the group holds fewer atoms than at the start),
+     bed        lies below the bed line y_b(x) = slope max(0, x - xtoe) by
+                more than a tolerance,
+     wall       lies behind the seawall face (x > xwall + tol) below its
+                crest,
+     paddle     lies behind the paddle face (x < x_p(t) - tol, x_p read from
+                the paddle fix) below the paddle top,
+     density    has rho outside [rhomin, rhomax],
+     speed      moves faster than vmax.
+
+   The loop only counts offenders and keeps the worst one per cause; one
+   MPI_Allreduce of the counts follows. Only when something is wrong, the
+   worst offender of the first cause (in the order above) is found with a
+   MAXLOC reduction and broadcast, and every rank stops with the same
+   message, one line of the fixed form
+
+     sph/guard: <cause> at t = <time> <unit>, step <n>: atom <id> at (<x>, <y>) <detail>
+
+   (for lost: "... step <n>: <k> of <m> atoms of group <g> are gone"),
+   followed by the offender counts of every cause that fired.
+------------------------------------------------------------------------- */
+
+#include "fix_sph_guard.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "group.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static const char *const cause_name[FixSPHGuard::NCAUSE] = {
+    "nonfinite", "lost", "bed", "wall", "paddle", "density", "speed"};
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), paddle_id(nullptr), paddle_fix(nullptr)
+{
+  rho_flag = vmax_flag = bed_flag = wall_flag = paddle_flag = 0;
+  lost_flag = 1;
+  rhomin = rhomax = vmax = vmaxsq = 0.0;
+  xtoe = slope = bed_tol = xwall = ycrest = wall_tol = ypaddle = paddle_tol = 0.0;
+  nevery = 1;
+
+  auto need = [&](int iarg, int n, const char *what) {
+    if (iarg + n >= narg)
+      error->all(FLERR, "Fix {} keyword {} needs {} value(s): {}", style, arg[iarg], n, what);
+  };
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "every") == 0) {
+      need(iarg, 1, "N [steps]");
+      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nevery < 1) error->all(FLERR, "Fix {} every = {} must be >= 1 step", style, arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "rho") == 0) {
+      need(iarg, 2, "rhomin rhomax [mass/volume]");
+      rhomin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      rhomax = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (rhomin < 0.0 || rhomax <= rhomin)
+        error->all(FLERR, "Fix {} rho bounds need 0 <= rhomin < rhomax; got rhomin = {}, "
+                   "rhomax = {}", style, arg[iarg + 1], arg[iarg + 2]);
+      rho_flag = 1;
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "vmax") == 0) {
+      need(iarg, 1, "vmax [velocity]");
+      vmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (vmax <= 0.0) error->all(FLERR, "Fix {} vmax = {} must be > 0", style, arg[iarg + 1]);
+      vmaxsq = vmax * vmax;
+      vmax_flag = 1;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "bed") == 0) {
+      need(iarg, 3, "xtoe [length] slope [-] tol [length]");
+      xtoe = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      slope = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      bed_tol = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (bed_tol < 0.0)
+        error->all(FLERR, "Fix {} bed tolerance tol = {} must be >= 0", style, arg[iarg + 3]);
+      bed_flag = 1;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "wall") == 0) {
+      need(iarg, 3, "xwall [length] ycrest [length] tol [length]");
+      xwall = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      ycrest = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      wall_tol = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (wall_tol < 0.0)
+        error->all(FLERR, "Fix {} wall tolerance tol = {} must be >= 0", style, arg[iarg + 3]);
+      wall_flag = 1;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "paddle") == 0) {
+      need(iarg, 3, "fix-ID ytop [length] tol [length]");
+      delete[] paddle_id;
+      paddle_id = utils::strdup(arg[iarg + 1]);
+      ypaddle = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      paddle_tol = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (paddle_tol < 0.0)
+        error->all(FLERR, "Fix {} paddle tolerance tol = {} must be >= 0", style, arg[iarg + 3]);
+      paddle_flag = 1;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "lost") == 0) {
+      need(iarg, 1, "yes or no");
+      lost_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Fix {}: unknown keyword {}", style, arg[iarg]);
+    }
+  }
+
+  if (rho_flag && !atom->rho_flag)
+    error->all(FLERR, "Fix {} keyword rho needs an atom style with a density (atom_style sph)",
+               style);
+
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 0;
+  ninitial = nchecks = 0;
+  last_check_time = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGuard::~FixSPHGuard()
+{
+  delete[] paddle_id;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGuard::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGuard::init()
+{
+  paddle_fix = nullptr;
+  if (paddle_flag) {
+    paddle_fix = modify->get_fix_by_id(paddle_id);
+    if (!paddle_fix) error->all(FLERR, "Fix {}: paddle fix {} does not exist", style, paddle_id);
+    if (!paddle_fix->vector_flag || paddle_fix->size_vector < 1)
+      error->all(FLERR, "Fix {}: paddle fix {} has no global vector whose first element is the "
+                 "paddle position (e.g. fix wave/paddle)", style, paddle_id);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a run starts: count the group and check the initial state
+------------------------------------------------------------------------- */
+
+void FixSPHGuard::setup(int /*vflag*/)
+{
+  int *mask = atom->mask;
+  bigint nlocal_group = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) nlocal_group++;
+  MPI_Allreduce(&nlocal_group, &ninitial, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  nchecks = 0;
+  check();
+}
+
+void FixSPHGuard::end_of_step()
+{
+  check();
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHGuard::now() const
+{
+  return update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGuard::check()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double *rho = atom->rho_flag ? atom->rho : nullptr;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  const double xp = paddle_fix ? paddle_fix->compute_vector(0) : 0.0;
+  const double xwall_lim = xwall + wall_tol;
+  const double xpad_lim = xp - paddle_tol;
+
+  // count[NCAUSE] = atoms of the group on this rank
+  bigint count[NCAUSE + 1] = {0};
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    count[NCAUSE]++;
+    const double xi = x[i][0], yi = x[i][1];
+    const double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    const double r = rho ? rho[i] : 1.0;
+    // a NaN or inf anywhere in x, v or rho makes this sum non-finite
+    if (!std::isfinite(xi + yi + x[i][2] + vsq + r)) {
+      count[NONFINITE]++;
+      continue;
+    }
+    if (bed_flag && yi < slope * (xi > xtoe ? xi - xtoe : 0.0) - bed_tol) count[BED]++;
+    if (wall_flag && xi > xwall_lim && yi < ycrest) count[WALL]++;
+    if (paddle_flag && xi < xpad_lim && yi < ypaddle) count[PADDLE]++;
+    if (rho_flag && (r < rhomin || r > rhomax)) count[DENSITY]++;
+    if (vmax_flag && vsq > vmaxsq) count[SPEED]++;
+  }
+
+  bigint all[NCAUSE + 1];
+  MPI_Allreduce(count, all, NCAUSE + 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  nchecks++;
+  last_check_time = now();
+
+  all[LOST] = (lost_flag && all[NCAUSE] < ninitial) ? ninitial - all[NCAUSE] : 0;
+  if (all[NCAUSE] > ninitial) ninitial = all[NCAUSE];    // atoms were added (create_atoms)
+
+  for (int c = 0; c < NCAUSE; c++)
+    if (all[c]) stop(all, all[NCAUSE], xp);
+}
+
+/* ----------------------------------------------------------------------
+   something is wrong: find the worst offender of the first cause that
+   fired (only now, so the loop above stays a plain count), tell, stop
+------------------------------------------------------------------------- */
+
+void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
+{
+  int cause = 0;
+  while (cause < NCAUSE && !all[cause]) cause++;
+
+  const double t = now();
+  const std::string unit = (strcmp(update->unit_style, "si") == 0 ||
+                            strcmp(update->unit_style, "cgs") == 0) ? "s"
+      : (strcmp(update->unit_style, "metal") == 0) ? "ps"
+      : (strcmp(update->unit_style, "real") == 0 ||
+         strcmp(update->unit_style, "electron") == 0) ? "fs"
+      : (strcmp(update->unit_style, "micro") == 0) ? "us"
+      : (strcmp(update->unit_style, "nano") == 0) ? "ns" : "tau";
+
+  std::string others;
+  for (int c = 0; c < NCAUSE; c++)
+    if (all[c]) others += fmt::format("{}{} {}", others.empty() ? "" : ", ", cause_name[c], all[c]);
+
+  if (cause == LOST)
+    error->all(FLERR, "{}: lost at t = {:.9g} {}, step {}: {} of {} atoms of group {} are gone "
+               "(left the box or were deleted); offenders: {}", style, t, unit,
+               update->ntimestep, all[LOST], ninitial, group->names[igroup], others);
+
+  // the worst offender of this cause on this rank: info = id, x, y, value, extra
+  double **x = atom->x;
+  double **v = atom->v;
+  double *rho = atom->rho_flag ? atom->rho : nullptr;
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+  double best = -DBL_MAX;    // the worst severity seen on this rank
+  double info[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double xi = x[i][0], yi = x[i][1];
+    const double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    const double r = rho ? rho[i] : 1.0;
+    const bool finite = std::isfinite(xi + yi + x[i][2] + vsq + r);
+    double severity = -DBL_MAX, value = 0.0, extra = 0.0;
+    if (cause == NONFINITE) {
+      if (finite) continue;
+      const double fields[7] = {xi, yi, x[i][2], v[i][0], v[i][1], v[i][2], r};
+      int k = 0;
+      while (k < 6 && std::isfinite(fields[k])) k++;
+      severity = -static_cast<double>(tag[i]);    // the lowest id
+      value = fields[k];
+      extra = k;
+    } else if (!finite) {
+      continue;
+    } else if (cause == BED) {
+      const double yb = slope * (xi > xtoe ? xi - xtoe : 0.0);
+      if (!(yi < yb - bed_tol)) continue;
+      severity = value = yb - yi;
+      extra = yb;
+    } else if (cause == WALL) {
+      if (!(xi > xwall + wall_tol && yi < ycrest)) continue;
+      severity = value = xi - xwall;
+    } else if (cause == PADDLE) {
+      if (!(xi < xp - paddle_tol && yi < ypaddle)) continue;
+      severity = value = xp - xi;
+    } else if (cause == DENSITY) {
+      if (!(r < rhomin || r > rhomax)) continue;
+      severity = (r > rhomax) ? r - rhomax : rhomin - r;
+      value = r;
+    } else if (cause == SPEED) {
+      if (!(vsq > vmaxsq)) continue;
+      severity = vsq;
+      value = std::sqrt(vsq);
+    }
+    if (severity > best) {
+      best = severity;
+      info[0] = static_cast<double>(tag[i]);
+      info[1] = xi;
+      info[2] = yi;
+      info[3] = value;
+      info[4] = extra;
+    }
+  }
+
+  struct {
+    double value;
+    int rank;
+  } mine = {best, comm->me}, worst;
+  MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  MPI_Bcast(info, 6, MPI_DOUBLE, worst.rank, world);
+
+  const auto id = static_cast<tagint>(info[0]);
+  const double xo = info[1], yo = info[2], value = info[3], extra = info[4];
+  std::string detail;
+  if (cause == NONFINITE) {
+    static const char *const field[7] = {"x", "y", "z", "vx", "vy", "vz", "rho"};
+    detail = fmt::format("{} = {}", field[static_cast<int>(extra)], value);
+  } else if (cause == BED) {
+    detail = fmt::format("{:.6g} below the bed y_b = {:.9g} (tolerance {:.6g})", value, extra,
+                         bed_tol);
+  } else if (cause == WALL) {
+    detail = fmt::format("{:.6g} behind the wall x = {:.9g} below its crest y = {:.9g} "
+                         "(tolerance {:.6g})", value, xwall, ycrest, wall_tol);
+  } else if (cause == PADDLE) {
+    detail = fmt::format("{:.6g} behind the paddle x_p = {:.9g} below its top y = {:.9g} "
+                         "(tolerance {:.6g})", value, xp, ypaddle, paddle_tol);
+  } else if (cause == DENSITY) {
+    detail = fmt::format("rho = {:.9g} outside [{:.9g}, {:.9g}]", value, rhomin, rhomax);
+  } else {
+    detail = fmt::format("|v| = {:.9g} > vmax = {:.9g}", value, vmax);
+  }
+  error->all(FLERR, "{}: {} at t = {:.9g} {}, step {}: atom {} at ({:.9g}, {:.9g}) {}; "
+             "offenders among {} atoms: {}", style, cause_name[cause], t, unit,
+             update->ntimestep, id, xo, yo, detail, ngroup, others);
+}
+
+/* ----------------------------------------------------------------------
+   the run ended without a problem: say that the guard was on
+------------------------------------------------------------------------- */
+
+void FixSPHGuard::post_run()
+{
+  if (comm->me == 0)
+    utils::logmesg(lmp, "{}: {} checks every {} steps up to t = {:.9g}, step {}: no problem "
+                   "found\n", style, nchecks, nevery, last_check_time, update->ntimestep);
+}
+
+/* ----------------------------------------------------------------------
+   f_ID[1] = checks done in this run, f_ID[2] = time of the last check
+------------------------------------------------------------------------- */
+
+double FixSPHGuard::compute_vector(int n)
+{
+  return (n == 0) ? static_cast<double>(nchecks) : last_check_time;
+}

@@ -1,0 +1,56 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   fix sph/guard: stop a run that goes wrong (NaN, lost atoms, particles
+   through the bed, seawall or paddle, density or speed out of bounds),
+   naming the cause, the time and the first offending particle
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sph/guard,FixSPHGuard);
+// clang-format on
+#else
+
+#ifndef SEAWALL_FIX_SPH_GUARD_H
+#define SEAWALL_FIX_SPH_GUARD_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixSPHGuard : public Fix {
+ public:
+  FixSPHGuard(class LAMMPS *, int, char **);
+  ~FixSPHGuard() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+  void post_run() override;
+  double compute_vector(int) override;
+
+  // causes, in the order in which they are reported when several occur at once
+  enum { NONFINITE, LOST, BED, WALL, PADDLE, DENSITY, SPEED, NCAUSE };
+
+ private:
+  int rho_flag, vmax_flag, bed_flag, wall_flag, paddle_flag, lost_flag;
+  double rhomin, rhomax;            // density bounds [mass/volume]
+  double vmax, vmaxsq;              // speed bound [velocity]
+  double xtoe, slope, bed_tol;      // bed y_b(x) = slope max(0, x - xtoe) [length, -, length]
+  double xwall, ycrest, wall_tol;   // seawall face x and crest y [length]
+  double ypaddle, paddle_tol;       // paddle top y [length]
+  char *paddle_id;                  // fix whose f_ID[1] is the paddle face x
+  class Fix *paddle_fix;
+
+  bigint ninitial;                  // group atoms at the start of the run
+  bigint nchecks;                   // checks done in this run
+  double last_check_time;           // simulated time of the last check
+
+  double now() const;
+  void check();
+  [[noreturn]] void stop(const bigint *count, bigint ngroup, double xp);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

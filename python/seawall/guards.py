@@ -1,0 +1,149 @@
+"""Run guards: the bounds inputs/wave.in gives fix sph/guard, and reading why a run stopped.
+
+fix sph/guard (lammps_plugins/doc/fix_sph_guard.rst) checks the fluid every ``guard_every``
+steps and stops LAMMPS with one line of the fixed form::
+
+    ERROR: sph/guard: <cause> at t = <time> s, step <n>: atom <id> at (<x>, <y>) <detail>; ...
+    ERROR: sph/guard: lost at t = <time> s, step <n>: <k> of <m> atoms of group fluid are gone ...
+
+<cause> is one of :data:`CAUSES`.  :func:`parse_guard` turns that line into a
+:class:`GuardStop` (what a benchmark reads: which guard fired, when, where), and
+:class:`GuardError` is the :class:`~seawall.lammps.LammpsError` that
+:func:`seawall.pipeline.run_scene` raises for it, its message starting with that line.
+
+The bounds (:func:`guard_settings`, mirrored in wave.in's "run guard" block, SI units):
+
+* density in rho0 (1 -+ k Mach^2), k = 25, Mach = v_max / c0 the design Mach number.  Smooth
+  WCSPH flow changes the density by ~Mach^2, an impact by ~Mach (water hammer, drho/rho0 =
+  v/c0): the paper scene at dx = 0.1 m reaches +11 % (11 Mach^2) at wall impacts in a healthy
+  run.  k = 25 is the density change of 5x the design Mach number (+-25 % at Mach 0.1), 2.3x
+  the healthy peak; a blown-up run passes it within steps.
+* speed below 0.3 c0 (Mach 0.3, seawall.scene.MACH_MAX: beyond it the density error ~Mach^2
+  passes ~10 %); the healthy paper run peaks at Mach 0.21 (31 m/s at c0 = 150 m/s).
+* penetration tolerance dx/2 below the bed line, behind the seawall face (below its crest) and
+  behind the paddle face (below its top): the boundary force holds the fluid about dx in front
+  of a boundary, so dx/2 on the wrong side is through it.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from seawall.lammps import LammpsError
+
+CAUSES = ("nonfinite", "lost", "bed", "wall", "paddle", "density", "speed")
+"""Guard causes in the order fix sph/guard reports them when several fire at once."""
+
+GUARD_K = 25.0        # density bound factor k [-]: rho0 (1 -+ k Mach^2)
+GUARD_MACH = 0.3      # speed bound / c0 [-]
+GUARD_TOL_DX = 0.5    # penetration tolerance / dx [-]
+GUARD_EVERY = 1       # steps between checks
+
+_LINE = re.compile(r"sph/guard: (?P<cause>\w+) at t = (?P<time>\S+) (?P<unit>\S+), "
+                   r"step (?P<step>\d+): (?P<detail>.*?)(?: \([^()\s]+:\d+\))?\s*$")
+_OFFENDERS = re.compile(r"^(?P<detail>.*?); offenders(?: among (?P<n>\d+) atoms)?: "
+                        r"(?P<list>.*)$")
+_ATOM = re.compile(r"atom (?P<atom>\d+) at \((?P<x>[^,]+), (?P<y>[^)]+)\) (?P<what>.*)$")
+
+
+@dataclass(frozen=True)
+class GuardStop:
+    """Why fix sph/guard stopped a run.
+
+    cause: one of CAUSES; time [s] simulated; step; atom: id of the (worst) offender, None for
+    ``lost``; x, y [m]: its position (NaN for lost); detail: what is wrong with it (e.g.
+    "|v| = 5.1 > vmax = 4.5"); offenders: cause -> number of atoms failing it at that check
+    (every cause that fired); line: the whole line as LAMMPS wrote it (without 'ERROR: ').
+    """
+
+    cause: str
+    time: float
+    step: int
+    atom: int | None
+    x: float
+    y: float
+    detail: str
+    offenders: dict
+    line: str
+
+
+def parse_guard(text: str) -> GuardStop | None:
+    """The first fix sph/guard stop line in `text` (a log or screen output), or None."""
+    for raw in text.splitlines():
+        i = raw.find("sph/guard: ")
+        if i < 0 or " at t = " not in raw:
+            continue
+        m = _LINE.match(raw[i:].rstrip())
+        if m is None or m["cause"] not in CAUSES:
+            continue
+        detail, offenders = m["detail"], {}
+        o = _OFFENDERS.match(detail)
+        if o is not None:
+            detail = o["detail"]
+            for item in o["list"].split(", "):
+                name, _, n = item.partition(" ")
+                if name in CAUSES and n.isdigit():
+                    offenders[name] = int(n)
+        atom, x, y = None, float("nan"), float("nan")
+        a = _ATOM.match(detail)
+        if a is not None:
+            atom, x, y, detail = int(a["atom"]), float(a["x"]), float(a["y"]), a["what"]
+        line = raw[i:].rstrip()
+        line = re.sub(r" \([^()\s]+:\d+\)$", "", line)  # LAMMPS' "(file.cpp:123)" suffix
+        return GuardStop(cause=m["cause"], time=float(m["time"]), step=int(m["step"]),
+                         atom=atom, x=x, y=y, detail=detail, offenders=offenders, line=line)
+    return None
+
+
+def first_error_line(text: str) -> str | None:
+    """The first 'ERROR...' line LAMMPS wrote in `text`, or None."""
+    for raw in text.splitlines():
+        if raw.startswith("ERROR"):
+            return raw.rstrip()
+    return None
+
+
+class GuardError(LammpsError):
+    """fix sph/guard stopped the run; ``stop`` says why, when and where."""
+
+    def __init__(self, message: str, *, stop: GuardStop, returncode: int | None, log_tail: str,
+                 command: list[str]):
+        super().__init__(message, returncode=returncode, log_tail=log_tail, command=command)
+        self.stop = stop
+
+
+def explain(err: LammpsError, *texts: str) -> LammpsError:
+    """`err` with its message led by the cause: a GuardError for a guard stop, else a
+    LammpsError starting with LAMMPS' first ERROR line (or `err` itself if there is none).
+    `texts` are more places to look (e.g. the tail of the screen output)."""
+    sources = (err.log_tail, *texts)
+    for text in sources:
+        stop = parse_guard(text)
+        if stop is not None:
+            return GuardError(f"{stop.line}\n{err}", stop=stop, returncode=err.returncode,
+                              log_tail=err.log_tail, command=err.command)
+    for text in sources:
+        line = first_error_line(text)
+        if line is not None:
+            return LammpsError(f"{line}\n{err}", returncode=err.returncode,
+                               log_tail=err.log_tail, command=err.command)
+    return err
+
+
+def guard_settings(scene) -> dict:
+    """The values wave.in gives fix sph/guard for `scene` (SI), as in resolved.vars."""
+    from seawall.scene import derived  # noqa: PLC0415 - scene imports nothing from here
+
+    d = derived(scene)
+    mach = scene.fluid.v_max / d["c0"]
+    band = GUARD_K * mach * mach
+    tol = GUARD_TOL_DX * scene.resolution.dx
+    return {
+        "guard_every": GUARD_EVERY,
+        "guard_rhomin": scene.fluid.rho0 * (1.0 - band if band < 1.0 else 0.0),
+        "guard_rhomax": scene.fluid.rho0 * (1.0 + band),
+        "guard_vmax": GUARD_MACH * d["c0"],
+        "guard_tol": tol,
+        "ycrest": d["y_crest"],
+    }

@@ -1,0 +1,261 @@
+"""fix sph/guard: bad arguments name themselves; each cause stops the run naming the cause,
+the simulated time, the step and the worst offending atom; 1 and 2 ranks tell the same."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+from lmp_util import new_lammps
+
+from seawall.guards import CAUSES, parse_guard
+from seawall.lammps import LammpsError, run_lammps
+
+# three fluid atoms in a 4 m x 3 m 2D box; dt 0.01 s; the bed y_b = 0.1 max(0, x - 1)
+BASE = """
+dimension 2
+units si
+atom_style sph
+atom_modify map array
+boundary f f p
+region box block -1 3 -1 2 -0.1 0.1
+create_box 3 box
+mass * 1.0
+timestep 0.01
+create_atoms 1 single 0.5 0.5 0.0 units box
+create_atoms 1 single 1.5 0.5 0.0 units box
+create_atoms 1 single 1.9 0.5 0.0 units box
+group fluid type 1
+set group fluid sph/rho 1000
+"""
+
+
+def lammps_error(*commands: str, base: str = BASE) -> str:
+    """The message of the error the commands raise (the test fails if none is raised)."""
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(base)
+        with pytest.raises(Exception) as info:
+            for c in commands:
+                lmp.command(c)
+        return str(info.value)
+    finally:
+        lmp.close()
+
+
+@pytest.mark.parametrize("arguments, expected", [
+    ("every 0", "every = 0 must be >= 1"),
+    ("every", "keyword every needs 1 value(s): N [steps]"),
+    ("every 2.5", "2.5"),
+    ("rho 1100 900", "rhomin = 1100, rhomax = 900"),
+    ("rho -1 900", "rhomin = -1"),
+    ("rho 900", "keyword rho needs 2 value(s)"),
+    ("vmax 0", "vmax = 0 must be > 0"),
+    ("vmax abc", "abc"),
+    ("bed 1.0 0.05 -0.1", "bed tolerance tol = -0.1"),
+    ("bed 1.0 0.05", "keyword bed needs 3 value(s): xtoe [length] slope [-] tol [length]"),
+    ("wall 2.0 1.0 -1", "wall tolerance tol = -1"),
+    ("paddle pad 0.7 -0.1", "paddle tolerance tol = -0.1"),
+    ("paddle pad", "keyword paddle needs 3 value(s): fix-ID ytop [length] tol [length]"),
+    ("lost maybe", "maybe"),
+    ("colour red", "unknown keyword colour"),
+])
+def test_bad_arguments_name_the_argument(arguments, expected):
+    message = lammps_error(f"fix g fluid sph/guard {arguments}")
+    assert expected in message, message
+
+
+def test_missing_paddle_fix_is_named_at_run():
+    message = lammps_error("fix g fluid sph/guard paddle nopad 1.0 0.01", "run 0")
+    assert "paddle fix nopad does not exist" in message
+
+
+def test_paddle_fix_without_a_vector_is_refused():
+    message = lammps_error("fix move fluid nve", "fix g fluid sph/guard paddle move 1.0 0.01",
+                           "run 0")
+    assert "paddle fix move has no global vector" in message
+
+
+def test_rho_needs_an_sph_atom_style():
+    base = BASE.replace("atom_style sph", "atom_style atomic").replace(
+        "set group fluid sph/rho 1000", "")
+    message = lammps_error("fix g fluid sph/guard rho 900 1100", base=base)
+    assert "keyword rho needs an atom style with a density" in message
+
+
+# --- what stops a run, and what the message says -----------------------------------------
+
+ALL_CHECKS = ("fix g fluid sph/guard rho 900 1100 vmax 4 bed 1.0 0.1 0.05 wall 2.0 1.0 0.05 "
+              "paddle pad 1.0 0.05")
+PADDLE = ("create_atoms 3 single 0.3 0.2 0.0 units box", "group paddle type 3",
+          "fix pad paddle wave/paddle 0.3 0.0 -1.0 1.0")
+
+
+def guard_stop(*setup: str, guard: str = ALL_CHECKS, run: str = "run 0"):
+    message = lammps_error(*PADDLE, *setup, guard, run)
+    stop = parse_guard(message)
+    assert stop is not None, message
+    return stop
+
+
+@pytest.mark.parametrize("setup, cause, atom, detail", [
+    (("set atom 2 y -0.2",), "bed", 2, "0.25 below the bed y_b = 0.05 (tolerance 0.05)"),
+    (("set atom 3 x 2.5",), "wall", 3, "0.5 behind the wall x = 2 below its crest y = 1 (tolerance 0.05)"),
+    (("set atom 1 x 0.1",), "paddle", 1, "0.2 behind the paddle x_p = 0.3 below its top y = 1 (tolerance 0.05)"),
+    (("set atom 2 sph/rho 1300",), "density", 2, "rho = 1300 outside [900, 1100]"),
+    (("set atom 2 sph/rho 850",), "density", 2, "rho = 850 outside [900, 1100]"),
+    (("set atom 3 vx 3 vy -3",), "speed", 3, f"|v| = {math.hypot(3, 3):.9g} > vmax = 4"),
+])
+def test_each_cause_names_the_atom_and_where(setup, cause, atom, detail):
+    stop = guard_stop(*setup)
+    assert (stop.cause, stop.atom, stop.step, stop.time) == (cause, atom, 0, 0.0)
+    assert detail == stop.detail, stop.line
+    assert f"atom {atom} at ({stop.x:.9g}, {stop.y:.9g}) {detail}; " in stop.line
+    assert stop.offenders == {cause: 1} and "offenders among 3 atoms" in stop.line
+
+
+def test_water_above_the_crest_or_the_paddle_top_is_not_through():
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(BASE)
+        for c in (*PADDLE, "set atom 3 x 2.5 y 1.5", "set atom 1 x 0.1 y 1.2", ALL_CHECKS,
+                  "run 0"):
+            lmp.command(c)
+        assert lmp.extract_fix("g", 0, 1, 0) == 1.0  # one check, no stop
+    finally:
+        lmp.close()
+
+
+def test_nonfinite_velocity_names_the_lowest_atom_and_the_field():
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(BASE)
+        for c in PADDLE:
+            lmp.command(c)
+        lmp.command(ALL_CHECKS)
+        lmp.command("run 0")
+        ids = np.array(lmp.numpy.extract_atom("id"))
+        v = lmp.numpy.extract_atom("v")
+        v[np.flatnonzero(ids == 3)[0], 1] = np.nan
+        v[np.flatnonzero(ids == 2)[0], 0] = np.inf
+        with pytest.raises(Exception) as info:
+            lmp.command("run 0")
+        stop = parse_guard(str(info.value))
+    finally:
+        lmp.close()
+    assert (stop.cause, stop.atom, stop.detail) == ("nonfinite", 2, "vx = inf")
+    assert stop.offenders == {"nonfinite": 2}
+
+
+def test_first_cause_in_order_and_its_worst_atom():
+    # speed on atoms 1 and 3 (3 faster), density on atom 2: density comes first in CAUSES
+    stop = guard_stop("set atom 1 vx 5", "set atom 3 vy 7", "set atom 2 sph/rho 1200")
+    assert CAUSES.index("density") < CAUSES.index("speed")
+    assert (stop.cause, stop.atom) == ("density", 2)
+    assert stop.offenders == {"density": 1, "speed": 2}
+    stop = guard_stop("set atom 1 vx 5", "set atom 3 vy 7")
+    assert (stop.cause, stop.atom, stop.detail) == ("speed", 3, "|v| = 7 > vmax = 4")
+
+
+@pytest.mark.parametrize("every, step", [(1, 53), (10, 60)])
+def test_stop_time_and_step_of_a_crossing(every, step):
+    # atom 3 at x = 1.9 moves 0.002 m a step: past x_wall + tol = 2.0 + 0.0055 at step 53
+    stop = guard_stop("set atom 3 vx 0.2", "fix nve fluid nve",
+                      guard=f"fix g fluid sph/guard every {every} wall 2.0 1.0 0.0055",
+                      run="run 100")
+    assert (stop.cause, stop.atom, stop.step) == ("wall", 3, step)
+    assert stop.time == pytest.approx(step * 0.01, rel=1e-9)
+    assert stop.x == pytest.approx(1.9 + step * 0.002, rel=1e-9) and stop.y == 0.5
+
+
+def test_paddle_overtaking_a_particle():
+    # the paddle starts at 0.3 and moves forward, x_p = 0.3 + 0.2 (1 - e^(-10 t)) sin(2 t);
+    # atom 1 sits still at x = 0.4: the guard stops once x_p - 0.05 > 0.4
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(BASE)
+        for c in ("create_atoms 3 single 0.3 0.2 0.0 units box", "group paddle type 3",
+                  "fix pad paddle wave/paddle 0.3 0.2 -10.0 2.0", "set atom 1 x 0.4 y 0.2",
+                  "fix g fluid sph/guard paddle pad 1.0 0.05"):
+            lmp.command(c)
+        with pytest.raises(Exception) as info:
+            lmp.command("run 200")
+        stop = parse_guard(str(info.value))
+    finally:
+        lmp.close()
+    t = stop.time
+    xp = 0.3 + 0.2 * (1 - math.exp(-10 * t)) * math.sin(2 * t)
+    xp_before = 0.3 + 0.2 * (1 - math.exp(-10 * (t - 0.01))) * math.sin(2 * (t - 0.01))
+    assert (stop.cause, stop.atom) == ("paddle", 1)
+    assert xp - 0.05 > 0.4 >= xp_before - 0.05  # the first step it is through
+    reported = float(re.search(r"behind the paddle x_p = (\S+) ", stop.detail).group(1))
+    assert reported == pytest.approx(xp, rel=1e-8)
+
+
+def test_lost_atom_is_counted():
+    stop = guard_stop("set atom 3 x 2.95 vx 20", "fix nve fluid nve", "thermo_modify lost ignore",
+                      "neigh_modify every 1 delay 0 check no",
+                      guard="fix g fluid sph/guard", run="run 10")
+    assert stop.cause == "lost" and stop.atom is None and math.isnan(stop.x)
+    assert stop.detail.startswith("1 of 3 atoms of group fluid are gone")
+    assert stop.offenders == {"lost": 1}
+
+
+def test_a_clean_run_counts_its_checks_and_says_so(tmp_path):
+    log = tmp_path / "log.lammps"
+    from seawall.runtime import open_lammps
+
+    lmp = open_lammps(["-log", str(log), "-screen", "none", "-nocite"])
+    try:
+        lmp.commands_string(BASE)
+        for c in (*PADDLE, "fix g fluid sph/guard every 5 " + ALL_CHECKS.split("sph/guard ")[1],
+                  "run 20"):
+            lmp.command(c)
+        assert lmp.extract_fix("g", 0, 1, 0) == 5.0  # at the start and at steps 5, 10, 15, 20
+        assert lmp.extract_fix("g", 0, 1, 1) == pytest.approx(0.2)
+    finally:
+        lmp.close()
+    assert ("sph/guard: 5 checks every 5 steps up to t = 0.2, step 20: no problem found"
+            in log.read_text())
+
+
+MPI_INPUT = """
+dimension 2
+units si
+atom_style sph
+atom_modify map array
+boundary f f p
+processors 2 1 1
+region box block -1 3 -1 2 -0.1 0.1
+create_box 1 box
+mass * 1.0
+create_atoms 1 single -0.5 0.5 0.0 units box
+create_atoms 1 single 2.5 0.5 0.0 units box
+create_atoms 1 single 2.7 0.5 0.0 units box
+group fluid type 1
+set group fluid sph/rho 1000
+set atom 1 vx 5
+set atom 2 vx 6
+set atom 3 vx 7
+fix g fluid sph/guard vmax 4
+run 0
+"""
+
+
+@pytest.mark.mpi
+def test_one_and_two_ranks_stop_with_the_same_line(tmp_path):
+    script = tmp_path / "guard_mpi.in"
+    script.write_text(MPI_INPUT)
+    lines = {}
+    for ranks in (1, 2):
+        script.write_text(MPI_INPUT if ranks == 2 else MPI_INPUT.replace("processors 2 1 1", ""))
+        with pytest.raises(LammpsError) as info:
+            run_lammps(input=script, cwd=tmp_path / f"np{ranks}", np=ranks, timeout=120)
+        stop = parse_guard(info.value.log_tail)
+        assert stop is not None, info.value.log_tail
+        lines[ranks] = stop.line
+    assert lines[1] == lines[2]
+    stop = parse_guard(lines[2])
+    assert stop.atom == 3 and stop.offenders == {"speed": 3}
