@@ -27,6 +27,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
@@ -41,7 +42,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixWallSPHLJ::FixWallSPHLJ(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), bgroup_id(nullptr), list(nullptr)
+    Fix(lmp, narg, arg), bgroup_id(nullptr), list(nullptr), npairs(0), maxpairs(0),
+    pair_i(nullptr), pair_j(nullptr), cached_ncalls(-1), cached_lastcall(-1), cache_stale(1)
 {
   if (narg != 8)
     error->all(FLERR, "Fix {} needs 5 arguments: boundary-group D [length^2/time^2] p1 p2 "
@@ -52,6 +54,7 @@ FixWallSPHLJ::FixWallSPHLJ(LAMMPS *lmp, int narg, char **arg) :
   if (jgroup == igroup)
     error->all(FLERR, "Fix {}: boundary group {} must differ from the fluid group", style, arg[3]);
   bgroup_id = utils::strdup(arg[3]);
+  bgroup = jgroup;
   bgroupbit = group->bitmask[jgroup];
 
   D = utils::numeric(FLERR, arg[4], false, lmp);
@@ -87,6 +90,8 @@ FixWallSPHLJ::FixWallSPHLJ(LAMMPS *lmp, int narg, char **arg) :
 FixWallSPHLJ::~FixWallSPHLJ()
 {
   delete[] bgroup_id;
+  memory->destroy(pair_i);
+  memory->destroy(pair_j);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -105,6 +110,7 @@ void FixWallSPHLJ::init()
 {
   const int jgroup = group->find(bgroup_id);
   if (jgroup < 0) error->all(FLERR, "Fix {}: boundary group {} no longer exists", style, bgroup_id);
+  bgroup = jgroup;
   bgroupbit = group->bitmask[jgroup];
 
   if (!force->pair)
@@ -162,12 +168,57 @@ void FixWallSPHLJ::init_list(int /*id*/, NeighList *ptr)
 
 void FixWallSPHLJ::setup(int vflag)
 {
+  cache_stale = 1;    // setup rebuilt the lists (atoms may have been sorted or migrated)
   post_force(vflag);
 }
 
 void FixWallSPHLJ::min_setup(int vflag)
 {
+  cache_stale = 1;
   post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   collect the owned-fluid / boundary pairs of the full list within r0 + skin
+------------------------------------------------------------------------- */
+
+void FixWallSPHLJ::cache_pairs()
+{
+  double **x = atom->x;
+  int *mask = atom->mask;
+  const double rc = r0 + neighbor->skin;
+  const double rcsq = rc * rc;
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  npairs = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & bgroupbit)) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      if (delx * delx + dely * dely + delz * delz >= rcsq) continue;
+      if (npairs == maxpairs) {
+        maxpairs = maxpairs ? 2 * maxpairs : 1024;
+        memory->grow(pair_i, maxpairs, "wall/sph/lj:pair_i");
+        memory->grow(pair_j, maxpairs, "wall/sph/lj:pair_j");
+      }
+      pair_i[npairs] = i;
+      pair_j[npairs] = j;
+      npairs++;
+    }
+  }
+  cached_ncalls = neighbor->ncalls;
+  cached_lastcall = neighbor->lastcall;
+  cache_stale = 0;
 }
 
 void FixWallSPHLJ::min_post_force(int vflag)
@@ -181,7 +232,6 @@ void FixWallSPHLJ::post_force(int vflag)
 {
   double **x = atom->x;
   double **f = atom->f;
-  int *mask = atom->mask;
   int *type = atom->type;
   double *mass = atom->mass;
   double *rmass = atom->rmass;
@@ -190,60 +240,52 @@ void FixWallSPHLJ::post_force(int vflag)
   for (int k = 0; k < 5; k++) local_acc[k] = 0.0;
   reduced = 0;
 
+  // a dynamic fluid group may change membership between list builds: no caching then
+  if (cache_stale || group->dynamic[igroup] || group->dynamic[bgroup] ||
+      neighbor->ncalls != cached_ncalls ||
+      neighbor->lastcall != cached_lastcall)
+    cache_pairs();
+
   int ncoincident = 0;
-  const int inum = list->inum;
-  int *ilist = list->ilist;
-  int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
+  for (int n = 0; n < npairs; n++) {
+    const int i = pair_i[n];
+    const int j = pair_j[n];
     const double mi = rmass ? rmass[i] : mass[type[i]];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const double delx = x[i][0] - x[j][0];
+    const double dely = x[i][1] - x[j][1];
+    const double delz = x[i][2] - x[j][2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    if (rsq >= r0sq) continue;
+    if (rsq == 0.0) {
+      ncoincident++;
+      continue;
+    }
+    const double ratio = r0 / std::sqrt(rsq);
+    const double a1 = std::pow(ratio, p1);
+    const double a2 = std::pow(ratio, p2);
+    const double fpair = mi * D * (a1 - a2) / rsq;    // times r_ik gives the force on i
+    const double fx = delx * fpair, fy = dely * fpair, fz = delz * fpair;
+    f[i][0] += fx;
+    f[i][1] += fy;
+    f[i][2] += fz;
 
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & bgroupbit)) continue;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      if (rsq >= r0sq) continue;
-      if (rsq == 0.0) {
-        ncoincident++;
-        continue;
-      }
-      const double ratio = r0 / std::sqrt(rsq);
-      const double a1 = std::pow(ratio, p1);
-      const double a2 = std::pow(ratio, p2);
-      const double fpair = mi * D * (a1 - a2) / rsq;    // times r_ik gives the force on i
-      const double fx = delx * fpair, fy = dely * fpair, fz = delz * fpair;
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
+    local_acc[0] += mi * D * ((a1 - 1.0) / p1 - (a2 - 1.0) / p2);
+    local_acc[1] -= fx;
+    local_acc[2] -= fy;
+    local_acc[3] -= fz;
+    local_acc[4] += 1.0;
 
-      local_acc[0] += mi * D * ((a1 - 1.0) / p1 - (a2 - 1.0) / p2);
-      local_acc[1] -= fx;
-      local_acc[2] -= fy;
-      local_acc[3] -= fz;
-      local_acc[4] += 1.0;
-
-      if (evflag) {
-        double v[6] = {delx * fx, dely * fy, delz * fz, delx * fy, delx * fz, dely * fz};
-        v_tally(i, v);
-      }
+    if (evflag) {
+      double v[6] = {delx * fx, dely * fy, delz * fz, delx * fy, delx * fz, dely * fz};
+      v_tally(i, v);
     }
   }
 
-  // per-particle problems are reported once, after the loop, on every rank
-  int ncoincident_all = 0;
-  MPI_Allreduce(&ncoincident, &ncoincident_all, 1, MPI_INT, MPI_SUM, world);
-  if (ncoincident_all)
-    error->all(FLERR, "Fix {}: {} fluid-boundary pairs at zero distance on step {}: the force "
-               "is singular there (overlapping particles in the input?)", style, ncoincident_all,
+  // per-particle problems are reported once, after the loop (error->one: no collective
+  // call every step just for a check that almost never fires)
+  if (ncoincident)
+    error->one(FLERR, "Fix {}: {} fluid-boundary pairs at zero distance on step {}: the force "
+               "is singular there (overlapping particles in the input?)", style, ncoincident,
                update->ntimestep);
 }
 

@@ -32,9 +32,17 @@ class FixWallSPHLJ : public Fix {
 
  private:
   char *bgroup_id;
-  int bgroupbit;
+  int bgroup, bgroupbit;
   double D, p1, p2, r0, r0sq;
   class NeighList *list;
+
+  // fluid-boundary pairs within r0 + skin, cached at each neighbor list build: between
+  // builds only these pairs can come within r0, so the per-step loop skips fluid-fluid pairs
+  int npairs, maxpairs;
+  int *pair_i, *pair_j;
+  bigint cached_ncalls, cached_lastcall;
+  int cache_stale;
+  void cache_pairs();
 
   double local_acc[5];     // energy, force on boundary (x,y,z), pair count on this rank
   double global_acc[5];    // the same summed over ranks
