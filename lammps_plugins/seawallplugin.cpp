@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 
 #include "fix_sph_guard.h"
+#include "fix_sph_wall_pressure.h"
 #include "fix_wall_sph_lj.h"
 #include "fix_wave_paddle.h"
 
@@ -23,6 +24,11 @@ static void *wave_paddle_creator(void *lmp, int argc, char **argv)
 static void *wall_sph_lj_creator(void *lmp, int argc, char **argv)
 {
   return new FixWallSPHLJ(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
+static void *sph_wall_pressure_creator(void *lmp, int argc, char **argv)
+{
+  return new FixSPHWallPressure(static_cast<LAMMPS *>(lmp), argc, argv);
 }
 
 static void *sph_guard_creator(void *lmp, int argc, char **argv)
@@ -47,6 +53,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/sph/lj";
   plugin.info = "seawall: Lennard-Jones-like repulsive boundary particles (eq. 5, Monaghan 1994)";
   plugin.creator.v2 = &wall_sph_lj_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/wall/pressure";
+  plugin.info = "seawall: Adami et al. (2012) wall pressure for boundary particles in the SPH sums";
+  plugin.creator.v2 = &sph_wall_pressure_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.name = "sph/guard";

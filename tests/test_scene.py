@@ -72,7 +72,7 @@ def test_paper_lammps_vars(paper_scene):
     assert set(v) == set(
         "dx hfac rho0 c0 visc g xleft x0 L xtoe slope ds wall_h paddle_h ytop paddle A lambda "
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
-        "restart_every thermo_every fill".split())
+        "restart_every thermo_every fill adami".split())
     d = derived(paper_scene)
     assert v["paddle"] == "1"
     assert float(v["dt"]) == d["dt"]  # exact: repr round-trips

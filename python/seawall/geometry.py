@@ -176,8 +176,53 @@ def boundary_particles(scene: Scene) -> dict[str, np.ndarray]:
              np.column_stack([np.full(npad, g.x_left), side_y])]
     paddle = np.column_stack([np.full(npad, g.x0), side_y])
     if scene.paddle is None:
-        return {"walls": np.vstack(walls + [paddle]), "paddle": np.empty((0, 2))}
-    return {"walls": np.vstack(walls), "paddle": paddle}
+        out = {"walls": np.vstack(walls + [paddle]), "paddle": np.empty((0, 2))}
+    else:
+        out = {"walls": np.vstack(walls), "paddle": paddle}
+    if getattr(scene.walls, "treatment", "lj") == "lj+adami":
+        out.update(wall_layers(scene))
+    return out
+
+
+def wall_layer_count(scene: Scene) -> int:
+    """Layers behind each wall for walls.treatment lj+adami: the face and k dx behind it,
+    k = 0 .. n-1, the deepest at >= 2h - dx (the support of the fluid row dx in front)."""
+    return math.ceil(2.0 * scene.resolution.h_over_dx - 1.0 - 1e-9) + 1
+
+
+def wall_layers(scene: Scene) -> dict[str, np.ndarray]:
+    """The Adami wall layers (walls.treatment lj+adami) exactly as inputs/wave.in creates them:
+    'wall_layers' (type 4: bed, seawall, left end wall, and a fixed wall at x0) and
+    'paddle_layers' (type 5, moved with the paddle; empty without a paddle), (n, 2) [m].
+
+    Bed: the fluid's columns x0 + i dx with x_left + dx/2 <= x <= x_wall - dx/2, at
+    y_b(x) - k dx; seawall: x_wall + k dx, y_b(x_wall) + j dx for j = -(n-1) ..
+    round(wall_height / dx); left end wall: x_left - k dx, j dx for j = -(n-1) ..
+    round(paddle_height / dx); paddle: x0 - k dx, j dx for j = 1 .. round(paddle_height / dx).
+    """
+    g, dx = scene.geometry, float(scene.resolution.dx)
+    n = wall_layer_count(scene)
+    xw, ywt = x_wall(scene), float(bed_height(scene, x_wall(scene)))
+    k = np.arange(n)
+    ib0 = math.ceil((g.x_left + 0.5 * dx - g.x0) / dx - 1e-6)
+    ib1 = math.floor((xw - 0.5 * dx - g.x0) / dx + 1e-6)
+    xc = g.x0 + dx * np.arange(ib0, ib1 + 1)
+    yb = g.slope * np.maximum(xc - g.x_toe, 0.0)
+    bed = np.column_stack([np.repeat(xc, n), (yb[:, None] - dx * k[None, :]).ravel()])
+
+    def block(xs, ys):
+        xx, yy = np.meshgrid(xs, ys, indexing="ij")
+        return np.column_stack([xx.ravel(), yy.ravel()])
+
+    jw = np.arange(-(n - 1), _lammps_round(g.wall_height / dx) + 1)
+    jp = np.arange(-(n - 1), _lammps_round(g.paddle_height / dx) + 1)
+    seawall = block(xw + dx * k, ywt + dx * jw)
+    left = block(g.x_left - dx * k, dx * jp)
+    paddle = block(g.x0 - dx * k, dx * jp[jp >= 1])
+    fixed = [bed, seawall, left]
+    if scene.paddle is None:
+        return {"wall_layers": np.vstack(fixed + [paddle]), "paddle_layers": np.empty((0, 2))}
+    return {"wall_layers": np.vstack(fixed), "paddle_layers": paddle}
 
 
 def particle_counts(scene: Scene, dx: float | None = None) -> dict[str, int]:
@@ -191,6 +236,9 @@ def particle_counts(scene: Scene, dx: float | None = None) -> dict[str, int]:
     bound = boundary_particles(scene)
     out = {"fluid": len(fluid_particles(scene)), "walls": len(bound["walls"]),
            "paddle": len(bound["paddle"])}
+    for key in ("wall_layers", "paddle_layers"):  # walls.treatment lj+adami only
+        if key in bound:
+            out[key] = len(bound[key])
     out["total"] = sum(out.values())
     return out
 

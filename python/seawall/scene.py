@@ -188,6 +188,10 @@ class Walls:
     p1, p2           exponents [-], p1 > p2 > 0.
     r0_over_dx       range r0 / dx [-].
     spacing_over_dx  boundary-particle spacing / dx [-].
+    treatment        "lj" (the paper: LJ line only, no SPH sums with the wall) or "lj+adami":
+                     the LJ line plus wall layers on the fluid's lattice that take part in the
+                     SPH sums with the Adami, Hu & Adams (2012) wall pressure
+                     (fix sph/wall/pressure).
     """
 
     D: float | None = _num("m^2/s^2", "strength; default 5 g H_max", None, "float?")
@@ -195,6 +199,8 @@ class Walls:
     p2: float = _num("-", "attractive-side exponent", 4.0)
     r0_over_dx: float = _num("-", "force range r0 / dx", 1.0)
     spacing_over_dx: float = _num("-", "boundary particle spacing / dx", 0.5)
+    treatment: str = _num("-", "wall treatment: lj (paper) or lj+adami (Adami et al. 2012 "
+                          "wall layers)", "lj", "choice:lj|lj+adami")
 
     def __post_init__(self):
         _coerce(self)
@@ -496,6 +502,9 @@ def load_scene(path: str | Path) -> Scene:
 
 def _type_ok(kind: str, v: Any) -> str | None:
     """None if v fits kind, else the rule text."""
+    if kind.startswith("choice:"):
+        choices = kind.split(":", 1)[1].split("|")
+        return None if v in choices else f"must be one of {', '.join(map(repr, choices))}"
     if kind == "int":
         if type(v) is int:
             return None
@@ -767,7 +776,7 @@ LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
-    "thermo_every", "fill",
+    "thermo_every", "fill", "adami",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -803,6 +812,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "snap_every": d["snapshot_every"], "restart_every": d["restart_every"],
         "thermo_every": d["thermo_every"],
         "fill": g.fill_length if g.fill_length is not None else g.L,
+        "adami": 1 if scene.walls.treatment == "lj+adami" else 0,
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: _lmp(v) for k, v in out.items()}

@@ -19,6 +19,7 @@ import csv
 import json
 import math
 import time
+import warnings
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -41,6 +42,44 @@ SIZES = {
 # (dx [m], t_end [s]); averaging window of the hydrostatic case: the last AVERAGE_LAST s
 AVERAGE_LAST = {"ci": 1.0, "full": 2.0}
 OFFSETS_H = (0.0, 1.0, 2.0)  # Shepard probe set-backs in units of h
+# wall treatments compared in the hydrostatic and p1 cases (walls.treatment): the paper's LJ
+# boundary, eq. (5) (metric names unprefixed), and LJ + the Adami, Hu & Adams (2012) wall
+# layers (metric names prefixed "lj+adami: ", run directories and figures suffixed _lj_adami)
+TREATMENTS = ("lj", "lj+adami")
+
+
+def _tprefix(treatment: str) -> str:
+    return "" if treatment == "lj" else f"{treatment}: "
+
+
+def _tname(name: str, treatment: str, ext: str = "") -> str:
+    return (name if treatment == "lj" else f"{name}_{treatment.replace('+', '_')}") + ext
+
+
+def layering_profile(run_dir: Path, scene: Scene, t_from: float, n_columns: int = 5) -> list:
+    """Mean particle pressure / hydrostatic rho0 g (y_swl - y) in the fluid columns 1 ..
+    n_columns from the seawall (column k: |x_wall - x - k dx| < dx/2), over the wall-dump
+    frames at t >= t_from [s] and the heights from 2h above the bed to 2h below the still-water
+    level (the bed corner and the free-surface kernel deficit left out)."""
+    from seawall.physics import tait_pressure
+    from seawall.reduce import LammpsDump, find_dump
+
+    d = derived(scene)
+    dx, h = scene.resolution.dx, d["h"]
+    xw, ytoe, yswl = d["x_wall"], d["y_wall_toe"], d["y_swl"]
+    rho_g = scene.fluid.rho0 * scene.fluid.g
+    sums, counts = np.zeros(n_columns), np.zeros(n_columns)
+    with LammpsDump(find_dump(run_dir, "dump.wall.lammpstrj"), dt=d["dt"]) as dump:
+        for frame in dump:
+            if frame.time < t_from - 1e-9:
+                continue
+            x, y = frame["x"], frame["y"]
+            col = np.rint((xw - x) / dx).astype(int)
+            keep = (col >= 1) & (col <= n_columns) & (y >= ytoe + 2 * h) & (y <= yswl - 2 * h)
+            p = tait_pressure(frame["c_rho"][keep], scene.fluid.rho0, d["c0"], scene.fluid.gamma)
+            np.add.at(sums, col[keep] - 1, p / (rho_g * (yswl - y[keep])))
+            np.add.at(counts, col[keep] - 1, 1)
+    return list(sums / np.maximum(counts, 1))
 
 
 @dataclass(frozen=True)
@@ -123,13 +162,26 @@ def _label(label: str) -> str:
 # hydrostatic tank
 # ------------------------------------------------------------------------------------------
 
-def hydrostatic(size: str, out_dir: Path) -> CaseReport:
-    scene = case_scene("hydrostatic", "tank_hydrostatic", size, wide_band=True)
+def hydrostatic(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS) -> CaseReport:
+    rep = None
+    for treatment in treatments:
+        scene = case_scene("hydrostatic", "tank_hydrostatic", size, wide_band=True).replace(
+            {"walls.treatment": treatment})
+        rep = _hydrostatic_one(rep, scene, size, out_dir, treatment)
+    return rep
+
+
+def _hydrostatic_one(rep: CaseReport | None, scene: Scene, size: str, out_dir: Path,
+                     treatment: str) -> CaseReport:
     d = derived(scene)
     dx, t_end, h = scene.resolution.dx, scene.time.t_end, d["h"]
-    run_dir, wall = _run(scene, out_dir / "hydrostatic")
-    rep = CaseReport("hydrostatic", "Hydrostatic tank (no paddle)", "tank_hydrostatic.toml", dx,
-                     geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    tp = _tprefix(treatment)
+    run_dir, wall = _run(scene, out_dir / _tname("hydrostatic", treatment))
+    if rep is None:
+        rep = CaseReport("hydrostatic", "Hydrostatic tank (no paddle)", "tank_hydrostatic.toml",
+                         dx, geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    rep.notes.append(f"{treatment}: {geometry.particle_counts(scene)['total']} particles, run "
+                     f"in {run_dir}")
     H = scene.geometry.ds
     rho_g = scene.fluid.rho0 * scene.fluid.g
     window = AVERAGE_LAST[size]
@@ -139,21 +191,27 @@ def hydrostatic(size: str, out_dir: Path) -> CaseReport:
         t = np.asarray(res["wall/time"])
         z = np.asarray(res["wall/z"]) - d["y_wall_toe"]
         keep = z <= H - 2.0 * h  # the top 2h: the free-surface kernel deficit
-        mean = np.nanmean(_pressure(res, label)[t >= t[-1] - window], axis=0)
+        with warnings.catch_warnings():  # probes above the water are NaN (dry) in every frame
+            warnings.simplefilter("ignore", RuntimeWarning)
+            mean = np.nanmean(_pressure(res, label)[t >= t[-1] - window], axis=0)
         exact = rho_g * (H - z)
         err = np.abs(mean - exact)[keep] / (rho_g * H)
         profiles[label] = (z, mean)
-        rep.metrics.append(Metric(f"max |p - rho g (H - z)| / rho g H, {_label(label)}",
+        rep.metrics.append(Metric(f"{tp}max |p - rho g (H - z)| / rho g H, {_label(label)}",
                                   100 * float(np.nanmax(err)), "%", "< 3 %",
                                   bool(np.nanmax(err) < 0.03)))
     (thermo,) = parse_thermo((run_dir / "log.lammps").read_text())
     tt, ke = np.asarray(thermo["Time"]), np.asarray(thermo["KinEng"])
     first = ke[(tt > 0) & (tt <= 0.2 * t_end)].mean()
     last = ke[tt >= 0.8 * t_end].mean()
-    rep.metrics.append(Metric("kinetic energy, mean of the last 20 % / first 20 % of the run",
-                              float(last / first), "-", "< 1 (decays)", bool(last < first)))
-    rep.figures.append(_plot_profiles(out_dir / "hydrostatic_profile.png", profiles, rho_g, H,
-                                      f"Hydrostatic tank, mean of the last {window:g} s"))
+    rep.metrics.append(Metric(f"{tp}kinetic energy, mean of the last 20 % / first 20 % of the "
+                              "run", float(last / first), "-", "< 1 (decays)", bool(last < first)))
+    for k, r in enumerate(layering_profile(run_dir, scene, float(tt[-1]) - window), start=1):
+        rep.metrics.append(Metric(f"{tp}layering: particle p / rho g (H - z) in column {k} from "
+                                  "the wall (2h above the bed to 2h below the surface)", r, "-"))
+    rep.figures.append(_plot_profiles(out_dir / _tname("hydrostatic_profile", treatment, ".png"),
+                                      profiles, rho_g, H, f"Hydrostatic tank, walls {treatment}, "
+                                      f"mean of the last {window:g} s"))
     return rep
 
 
@@ -236,22 +294,34 @@ def first_rise(t: np.ndarray, p: np.ndarray, level: float = 0.1) -> float:
     return float(t[i - 1] + (level - p[i - 1]) * (t[i] - t[i - 1]) / (p[i] - p[i - 1]))
 
 
-def dambreak_p1(size: str, out_dir: Path) -> CaseReport:
-    scene = case_scene("p1", "dambreak_buchner", size, wide_band=True)
+def dambreak_p1(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS) -> CaseReport:
+    rep = None
+    for treatment in treatments:
+        scene = case_scene("p1", "dambreak_buchner", size, wide_band=True).replace(
+            {"walls.treatment": treatment})
+        rep = _p1_one(rep, scene, out_dir, treatment)
+    return rep
+
+
+def _p1_one(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str) -> CaseReport:
     dx, h = scene.resolution.dx, derived(scene)["h"]
-    run_dir, wall = _run(scene, out_dir / "p1")
+    tp = _tprefix(treatment)
+    run_dir, wall = _run(scene, out_dir / _tname("p1", treatment))
     H, g, rho = scene.geometry.ds, scene.fluid.g, scene.fluid.rho0
     ref = data_rows("trixi_buchner2002_P1_pressure.csv")
     rise_exp = first_rise(ref[:, 0], ref[:, 1])
     plateau = (ref[:, 0] >= 3) & (ref[:, 0] <= 5)
     plateau_exp = float(ref[plateau, 1].mean())
-    rep = CaseReport("p1", "Dam break, wall pressure P1 vs Buchner (2002)", "dambreak_buchner.toml",
-                     dx, geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
-    rep.notes.append(f"experiment: first rise above p/(rho g H) = 0.1 at t sqrt(g/H) = "
-                     f"{rise_exp:.3f}; plateau mean (3 <= t sqrt(g/H) <= 5) = {plateau_exp:.3f}")
+    if rep is None:
+        rep = CaseReport("p1", "Dam break, wall pressure P1 vs Buchner (2002)",
+                         "dambreak_buchner.toml", dx, geometry.particle_counts(scene)["total"],
+                         wall, run_dir=run_dir)
+        rep.notes.append(f"experiment: first rise above p/(rho g H) = 0.1 at t sqrt(g/H) = "
+                         f"{rise_exp:.3f}; plateau mean (3 <= t sqrt(g/H) <= 5) = "
+                         f"{plateau_exp:.3f}")
     t_front, x_front = front_position(run_dir, scene)
     t_hit = np.interp(scene.geometry.L - 1.5 * dx, x_front, t_front) * math.sqrt(g / H)
-    rep.notes.append(f"SPH front reaches the wall at t sqrt(g/H) = {t_hit:.3f}")
+    rep.notes.append(f"{treatment}: SPH front reaches the wall at t sqrt(g/H) = {t_hit:.3f}")
     series = {}
     for label, path in _reduce_variants(run_dir, h).items():
         res = read_results(path)
@@ -260,13 +330,14 @@ def dambreak_p1(size: str, out_dir: Path) -> CaseReport:
         series[label] = (ts, p)
         rise = first_rise(ts, p)
         rise_err = abs(rise - rise_exp) / rise_exp
-        rep.metrics.append(Metric(f"first rise time error, {_label(label)}", 100 * rise_err, "%",
-                                  "within 5 %", bool(rise_err <= 0.05)))
+        rep.metrics.append(Metric(f"{tp}first rise time error, {_label(label)}", 100 * rise_err,
+                                  "%", "within 5 %", bool(rise_err <= 0.05)))
         sel = (ts >= 3) & (ts <= 5)
         mean = float(np.nanmean(np.where(np.isfinite(p[sel]), p[sel], 0.0)))
         pl_err = abs(mean - plateau_exp) / plateau_exp
-        rep.metrics.append(Metric(f"plateau mean error (p/rho g H = {mean:.3f}), {_label(label)}",
-                                  100 * pl_err, "%", "within 15 %", bool(pl_err <= 0.15)))
+        rep.metrics.append(Metric(f"{tp}plateau mean error (p/rho g H = {mean:.3f}), "
+                                  f"{_label(label)}", 100 * pl_err, "%", "within 15 %",
+                                  bool(pl_err <= 0.15)))
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -277,10 +348,11 @@ def dambreak_p1(size: str, out_dir: Path) -> CaseReport:
     ax.set_ylim(-0.5, 2.0)
     ax.set_xlabel("t sqrt(g/H) [-]")
     ax.set_ylabel("p / (rho g H) [-]")
+    ax.set_title(f"walls {treatment}")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    rep.figures.append(out_dir / "p1_buchner.png")
+    rep.figures.append(out_dir / _tname("p1_buchner", treatment, ".png"))
     fig.savefig(rep.figures[-1], dpi=110)
     plt.close(fig)
     return rep
