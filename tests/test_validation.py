@@ -32,8 +32,10 @@ def test_report_and_summary_are_written(ci):
     for rep in reports.values():
         for fig in rep.figures:
             assert fig.stat().st_size > 10_000
-        if rep.run_dir is not None:
-            assert (rep.run_dir / "results.h5").is_file() or list(rep.run_dir.glob("results_*.h5"))
+        if rep.run_dir is not None:  # every run keeps its log; wall-pressure cases their HDF5
+            assert (rep.run_dir / "log.lammps").is_file()
+            if rep.name != "front":
+                assert list(rep.run_dir.glob("results_*.h5"))
 
 
 def test_front_meets_the_martin_moyce_target(ci):
