@@ -9,6 +9,7 @@
 #include "fix_sph_wall_pressure.h"
 #include "fix_wall_sph_lj.h"
 #include "fix_wave_paddle.h"
+#include "pair_sph_taitwater_cubic.h"
 
 using namespace LAMMPS_NS;
 
@@ -29,6 +30,11 @@ static void *wall_sph_lj_creator(void *lmp, int argc, char **argv)
 static void *sph_wall_pressure_creator(void *lmp, int argc, char **argv)
 {
   return new FixSPHWallPressure(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
+static void *sph_taitwater_cubic_creator(void *lmp)
+{
+  return new PairSPHTaitwaterCubic(static_cast<LAMMPS *>(lmp));
 }
 
 static void *sph_guard_creator(void *lmp, int argc, char **argv)
@@ -63,5 +69,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/guard";
   plugin.info = "seawall: stop a run on NaN, lost atoms, penetration, density or speed bounds";
   plugin.creator.v2 = &sph_guard_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "pair";
+  plugin.name = "sph/taitwater/cubic";
+  plugin.info = "seawall: WCSPH Tait water (pair sph/taitwater physics) with the cubic spline kernel (eq. 2)";
+  plugin.creator.v1 = &sph_taitwater_cubic_creator;
   (*register_plugin)(&plugin, lmp);
 }
