@@ -1,8 +1,9 @@
 /* ----------------------------------------------------------------------
    fix sph/guard
 
-   Every N steps (and at the start of each run) checks the owned atoms of
-   the fix group and stops the run with error->all when one of them
+   Every N steps, at every step with output (dumps, restart files, thermo)
+   and at the start of each run, checks the owned atoms of the fix group
+   and stops the run with error->all when one of them
 
      nonfinite  has a NaN or inf in x, v or rho,
      lost       is gone (the group holds fewer atoms than at the start),
@@ -34,6 +35,7 @@
 #include "error.h"
 #include "group.h"
 #include "modify.h"
+#include "output.h"
 #include "update.h"
 
 #include <cfloat>
@@ -56,7 +58,8 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
   lost_flag = 1;
   rhomin = rhomax = vmax = vmaxsq = 0.0;
   xtoe = slope = bed_tol = xwall = ycrest = wall_tol = ypaddle = paddle_tol = 0.0;
-  nevery = 1;
+  every = 1;
+  nevery = 1;    // end_of_step() every step: it checks every `every` steps and at output steps
 
   auto need = [&](int iarg, int n, const char *what) {
     if (iarg + n >= narg)
@@ -67,8 +70,8 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "every") == 0) {
       need(iarg, 1, "N [steps]");
-      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (nevery < 1) error->all(FLERR, "Fix {} every = {} must be >= 1 step", style, arg[iarg + 1]);
+      every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (every < 1) error->all(FLERR, "Fix {} every = {} must be >= 1 step", style, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "rho") == 0) {
       need(iarg, 2, "rhomin rhomax [mass/volume]");
@@ -128,11 +131,14 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
                style);
 
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = 5;
   global_freq = 1;
   extvector = 0;
   ninitial = nchecks = 0;
   last_check_time = 0.0;
+  vsqmax = t_vmax = 0.0;
+  rhomin_seen = DBL_MAX;
+  rhomax_seen = -DBL_MAX;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -175,12 +181,17 @@ void FixSPHGuard::setup(int /*vflag*/)
     if (mask[i] & groupbit) nlocal_group++;
   MPI_Allreduce(&nlocal_group, &ninitial, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   nchecks = 0;
+  vsqmax = t_vmax = 0.0;
+  rhomin_seen = DBL_MAX;
+  rhomax_seen = -DBL_MAX;
   check();
 }
 
 void FixSPHGuard::end_of_step()
 {
-  check();
+  // also at every step whose dumps, restart files or thermo output follow: nothing is written
+  // that has not passed the checks
+  if (update->ntimestep % every == 0 || update->ntimestep == output->next) check();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -206,6 +217,7 @@ void FixSPHGuard::check()
 
   // count[NCAUSE] = atoms of the group on this rank
   bigint count[NCAUSE + 1] = {0};
+  double vsq_here = 0.0, rlo = rhomin_seen, rhi = rhomax_seen;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -223,6 +235,17 @@ void FixSPHGuard::check()
     if (paddle_flag && xi < xpad_lim && yi < ypaddle) count[PADDLE]++;
     if (rho_flag && (r < rhomin || r > rhomax)) count[DENSITY]++;
     if (vmax_flag && vsq > vmaxsq) count[SPEED]++;
+    if (vsq > vsq_here) vsq_here = vsq;
+    if (r < rlo) rlo = r;
+    if (r > rhi) rhi = r;
+  }
+  if (vsq_here > vsqmax) {
+    vsqmax = vsq_here;
+    t_vmax = now();
+  }
+  if (rho) {
+    rhomin_seen = rlo;
+    rhomax_seen = rhi;
   }
 
   bigint all[NCAUSE + 1];
@@ -356,18 +379,44 @@ void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
    the run ended without a problem: say that the guard was on
 ------------------------------------------------------------------------- */
 
+void FixSPHGuard::reduce_extremes(double *vmax_all, double *t_vmax_all, double *rho_all)
+{
+  struct {
+    double value;
+    int rank;
+  } mine = {vsqmax, comm->me}, fastest;
+  MPI_Allreduce(&mine, &fastest, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  double t = t_vmax;
+  MPI_Bcast(&t, 1, MPI_DOUBLE, fastest.rank, world);
+  *vmax_all = std::sqrt(fastest.value);
+  *t_vmax_all = t;
+  MPI_Allreduce(&rhomin_seen, &rho_all[0], 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&rhomax_seen, &rho_all[1], 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
 void FixSPHGuard::post_run()
 {
+  double vmax_all, t_vmax_all, rho_all[2];
+  reduce_extremes(&vmax_all, &t_vmax_all, rho_all);
+  std::string seen = fmt::format("max |v| = {:.6g} at t = {:.9g}", vmax_all, t_vmax_all);
+  if (atom->rho_flag) seen += fmt::format(", rho in [{:.6g}, {:.6g}]", rho_all[0], rho_all[1]);
   if (comm->me == 0)
     utils::logmesg(lmp, "{}: {} checks every {} steps up to t = {:.9g}, step {}: no problem "
-                   "found\n", style, nchecks, nevery, last_check_time, update->ntimestep);
+                   "found; {}\n", style, nchecks, every, last_check_time, update->ntimestep,
+                   seen);
 }
 
 /* ----------------------------------------------------------------------
-   f_ID[1] = checks done in this run, f_ID[2] = time of the last check
+   f_ID[1] = checks done in this run, f_ID[2] = time of the last check,
+   f_ID[3] = largest |v| seen at a check in this run, f_ID[4], f_ID[5] =
+   lowest, highest rho seen (3-5 need a collective: all ranks call this)
 ------------------------------------------------------------------------- */
 
 double FixSPHGuard::compute_vector(int n)
 {
-  return (n == 0) ? static_cast<double>(nchecks) : last_check_time;
+  if (n == 0) return static_cast<double>(nchecks);
+  if (n == 1) return last_check_time;
+  double vmax_all, t_vmax_all, rho_all[2];
+  reduce_extremes(&vmax_all, &t_vmax_all, rho_all);
+  return (n == 2) ? vmax_all : rho_all[n - 3];
 }

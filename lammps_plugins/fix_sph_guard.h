@@ -32,6 +32,7 @@ class FixSPHGuard : public Fix {
   enum { NONFINITE, LOST, BED, WALL, PADDLE, DENSITY, SPEED, NCAUSE };
 
  private:
+  int every;                        // check every this many steps (and at output steps)
   int rho_flag, vmax_flag, bed_flag, wall_flag, paddle_flag, lost_flag;
   double rhomin, rhomax;            // density bounds [mass/volume]
   double vmax, vmaxsq;              // speed bound [velocity]
@@ -42,11 +43,14 @@ class FixSPHGuard : public Fix {
   class Fix *paddle_fix;
 
   bigint ninitial;                  // group atoms at the start of the run
+  double vsqmax, t_vmax;            // largest |v|^2 seen on this rank in this run, and when
+  double rhomin_seen, rhomax_seen;  // density range seen on this rank in this run
   bigint nchecks;                   // checks done in this run
   double last_check_time;           // simulated time of the last check
 
   double now() const;
   void check();
+  void reduce_extremes(double *vmax_all, double *t_vmax_all, double *rho_all);
   [[noreturn]] void stop(const bigint *count, bigint ngroup, double xp);
 };
 

@@ -72,7 +72,7 @@ def test_paper_lammps_vars(paper_scene):
     assert set(v) == set(
         "dx hfac rho0 c0 visc g xleft x0 L xtoe slope ds wall_h paddle_h ytop paddle A lambda "
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
-        "restart_every thermo_every fill adami".split())
+        "restart_every thermo_every fill adami vmax".split())
     d = derived(paper_scene)
     assert v["paddle"] == "1"
     assert float(v["dt"]) == d["dt"]  # exact: repr round-trips
@@ -82,6 +82,7 @@ def test_paper_lammps_vars(paper_scene):
     assert (v["A"], v["lambda"], v["omega"]) == ("0.5", "-0.1", "10.0")
     assert v["probe_every"] == str(d["probe_every"])
     assert v["snap_every"] == str(d["snapshot_every"]) and v["tend"] == "40.0"
+    assert float(v["vmax"]) / float(v["c0"]) == pytest.approx(paper_scene.fluid.mach)
     assert all(isinstance(x, str) and " " not in x for x in v.values())
 
 

@@ -11,18 +11,26 @@ steps and stops LAMMPS with one line of the fixed form::
 :class:`GuardError` is the :class:`~seawall.lammps.LammpsError` that
 :func:`seawall.pipeline.run_scene` raises for it, its message starting with that line.
 
-The bounds (:func:`guard_settings`, mirrored in wave.in's "run guard" block, SI units):
+The bounds (:func:`guard_settings`, mirrored in wave.in's "run guard" block, SI units), set
+from what a healthy paper run (dx = 0.1 m, 40 s, 2 ranks, density and speed bounds lifted)
+reached at single particles: |v| = 49.4 m/s = Mach 0.33 (spray off the paddle, t = 35.8 s) and rho in
+[766, 1208] kg/m^3 = rho0 (1 - 23 %, 1 + 21 %), 24 Mach^2 at the design Mach 0.1 -- impacts
+change the density by ~v/c0 (water hammer), not by ~Mach^2 as a smooth flow does:
 
-* density in rho0 (1 -+ k Mach^2), k = 25, Mach = v_max / c0 the design Mach number.  Smooth
-  WCSPH flow changes the density by ~Mach^2, an impact by ~Mach (water hammer, drho/rho0 =
-  v/c0): the paper scene at dx = 0.1 m reaches +11 % (11 Mach^2) at wall impacts in a healthy
-  run.  k = 25 is the density change of 5x the design Mach number (+-25 % at Mach 0.1), 2.3x
-  the healthy peak; a blown-up run passes it within steps.
-* speed below 0.3 c0 (Mach 0.3, seawall.scene.MACH_MAX: beyond it the density error ~Mach^2
-  passes ~10 %); the healthy paper run peaks at Mach 0.21 (31 m/s at c0 = 150 m/s).
+* density in rho0 (1 -+ k Mach^2), k = 50, Mach = v_max / c0 the design Mach number: the
+  density change at 7x the design Mach (+-50 % at Mach 0.1), 2x what the healthy run reached.
+* speed below 0.5 c0 (Mach 0.5), 1.5x the healthy peak; a particle that fast hitting a wall
+  makes a density change at the density bound.  (0.3 c0 stopped the healthy paper run at
+  t = 17 s on a 45.007 m/s spray particle.)
 * penetration tolerance dx/2 below the bed line, behind the seawall face (below its crest) and
   behind the paddle face (below its top): the boundary force holds the fluid about dx in front
-  of a boundary, so dx/2 on the wrong side is through it.
+  of a boundary, so dx/2 on the wrong side is through it.  The healthy run above had these
+  checks on at every step of its 40 s and found no particle through.
+
+seawall_small (design Mach 0.1, v_max 1.5 m/s) runs 3 s at CFL 0.1 with |v| <= 0.79 m/s and rho
+in [970, 1089]; at CFL 0.4 and above it blows up (speed > 7.5 m/s within 0.14 s).  At CFL 0.2
+and 0.3 it turns noisy (|v| to 4-5 m/s, rho to [659, 1274]) without passing the bounds in 1 s:
+per-particle bounds that let the paper's spray through cannot tell that noise from waves.
 """
 
 from __future__ import annotations
@@ -35,10 +43,10 @@ from seawall.lammps import LammpsError
 CAUSES = ("nonfinite", "lost", "bed", "wall", "paddle", "density", "speed")
 """Guard causes in the order fix sph/guard reports them when several fire at once."""
 
-GUARD_K = 25.0        # density bound factor k [-]: rho0 (1 -+ k Mach^2)
-GUARD_MACH = 0.3      # speed bound / c0 [-]
+GUARD_K = 50.0        # density bound factor k [-]: rho0 (1 -+ k Mach^2)
+GUARD_MACH = 0.5      # speed bound / c0 [-]
 GUARD_TOL_DX = 0.5    # penetration tolerance / dx [-]
-GUARD_EVERY = 1       # steps between checks
+GUARD_EVERY = 10      # steps between checks (fix sph/guard also checks every output step)
 
 _LINE = re.compile(r"sph/guard: (?P<cause>\w+) at t = (?P<time>\S+) (?P<unit>\S+), "
                    r"step (?P<step>\d+): (?P<detail>.*?)(?: \([^()\s]+:\d+\))?\s*$")

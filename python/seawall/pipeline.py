@@ -19,7 +19,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from seawall import geometry
-from seawall.lammps import LammpsRun, run_lammps
+from seawall.guards import explain, guard_settings
+from seawall.lammps import LammpsError, LammpsRun, run_lammps, tail
 from seawall.provenance import versions
 from seawall.runtime import repo_root
 from seawall.scene import Scene, derived, lammps_vars
@@ -38,6 +39,7 @@ def run_metadata(scene: Scene) -> dict:
              dx=scene.resolution.dx, x0=scene.geometry.x0,
              probe_heights=[float(y) for y in geometry.probe_heights(scene)],
              t_end=scene.time.t_end, kernel="lucy", dimension=2)
+    d["guard"] = guard_settings(scene)  # fix sph/guard's bounds (wave.in's run guard block)
     p = scene.paddle
     d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=p.amplitude,
                                               lam=p.lam, omega=p.omega, t_start=p.t_start)
@@ -102,7 +104,11 @@ def run_scene(scene: Scene, run_dir: Path | str, *, np: int | None = None,
     """Run a (validated) scene with inputs/wave.in in `run_dir` on `np` ranks (default scene's).
 
     run.json is written before LAMMPS starts, so a failed run still says what it was. A LAMMPS
-    failure raises seawall.lammps.LammpsError with the tail of log.lammps; nothing is deleted.
+    failure raises seawall.lammps.LammpsError with the tail of log.lammps, its message led by
+    LAMMPS' ERROR line; a stop by the run guard (fix sph/guard) raises its subclass
+    seawall.guards.GuardError, led by the guard's line (cause, time, step, particle) and with
+    that line parsed in ``.stop``. Nothing is deleted: the dumps hold every frame written
+    before the stop, the restart files stay.
     """
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -112,6 +118,16 @@ def run_scene(scene: Scene, run_dir: Path | str, *, np: int | None = None,
     # inputs/wave.in during a long run cannot derail it (and the run keeps its exact input)
     script = run_dir / "wave.in"
     shutil.copyfile(wave_input(), script)
-    result = run_lammps(input=script, cwd=run_dir, np=ranks, variables=lammps_vars(scene),
-                        on_line=progress, timeout=timeout)
+    result = _run_wave(script, run_dir, ranks, lammps_vars(scene), progress, timeout)
     return RunResult(run_dir=run_dir, lammps=result)
+
+
+def _run_wave(script: Path, run_dir: Path, ranks: int, variables: dict,
+              progress: Callable[[str], None] | None, timeout: float | None) -> LammpsRun:
+    """run_lammps, with a failure explained by its first line (guard stop or LAMMPS error)."""
+    try:
+        return run_lammps(input=script, cwd=run_dir, np=ranks, variables=variables,
+                          on_line=progress, timeout=timeout)
+    except LammpsError as err:
+        raise explain(err, tail(run_dir / "lammps.out")) from None
+

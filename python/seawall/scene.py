@@ -776,7 +776,7 @@ LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
-    "thermo_every", "fill", "adami",
+    "thermo_every", "fill", "adami", "vmax",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -813,6 +813,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "thermo_every": d["thermo_every"],
         "fill": g.fill_length if g.fill_length is not None else g.L,
         "adami": 1 if scene.walls.treatment == "lj+adami" else 0,
+        "vmax": f.v_max,  # design speed: with c0 the Mach number of the run guard's bounds
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: _lmp(v) for k, v in out.items()}
