@@ -69,9 +69,13 @@ def cmd_validate(args) -> int:
 
 
 def cmd_reduce(args) -> int:
-    from seawall.reduce import reduce_run
+    from seawall.reduce import DumpCorruptError, reduce_run
 
-    path = reduce_run(Path(args.run_dir))
+    try:
+        path = reduce_run(Path(args.run_dir))
+    except DumpCorruptError as err:  # the frames before the damage may be saved
+        print(f"seawall: {err}", file=sys.stderr)
+        return 6
     print(f"wall pressures: {path}")
     return 0
 

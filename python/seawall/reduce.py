@@ -208,6 +208,35 @@ def _parse_header_lines(buf: bytes, start: int):
     return step, n_atoms, lo, hi, columns, p
 
 
+class DumpCorruptError(ValueError):
+    """A damaged dump frame before the last one (the last one cut short is only *truncated*).
+
+    ``filename``, ``frame`` (index in the file), ``step`` (None if its header is unreadable),
+    ``byte`` (offset of the frame in the file, decompressed for gzip; None if unknown) and
+    ``reason`` say where and what; :func:`reduce_run` sets ``results_path`` when it saved the
+    frames before this one.
+    """
+
+    def __init__(self, filename, frame: int, reason: str, *, step=None, byte=None):
+        self.filename = Path(filename)
+        self.frame, self.step, self.byte, self.reason = int(frame), step, byte, reason
+        self.results_path = None
+        where = ", ".join(p for p in (None if step is None else f"step {step}",
+                                      None if byte is None else f"byte {byte}") if p)
+        super().__init__(f"{self.filename}: frame {self.frame}{f' ({where})' if where else ''} "
+                         f"is corrupt: {reason}")
+
+    def __reduce__(self):  # picklable across the multiprocessing backend
+        return (_corrupt_error, (str(self.filename), self.frame, self.reason, self.step,
+                                 self.byte, self.results_path))
+
+
+def _corrupt_error(filename, frame, reason, step, byte, results_path):
+    err = DumpCorruptError(filename, frame, reason, step=step, byte=byte)
+    err.results_path = results_path
+    return err
+
+
 class _DumpSlice:
     """The frames trajectory[sel] of a :class:`LammpsDump`: sized, lazily iterable."""
 
@@ -231,16 +260,23 @@ class LammpsDump:
     dt : time step [s]; frame time = step * dt.
     columns : the dump columns to parse (default type, x, y, c_rho); others are skipped.
     batch_atoms : about how many atom lines one ``numpy.loadtxt`` call parses.
+    on_corrupt : "raise" (default) or "stop", for a damaged frame before the last one.
 
     A last frame cut short (a run stopped while writing) is dropped; ``truncated`` is then
     True and ``warnings`` says what was lost.  Every earlier frame stays readable.  A damaged
-    frame before the last one raises ValueError when it is read.
+    frame before the last one (a malformed header, a wrong number of atom lines, an atom line
+    that does not parse) raises :class:`DumpCorruptError` (a ValueError) naming the file and
+    the frame: when the index is built (malformed header) or when the frame is read.  With
+    on_corrupt="stop" the index also counts every frame's atom lines and ends before the first
+    damaged frame instead; ``corrupt`` is then that DumpCorruptError (else None) and
+    ``warnings`` says what was left out.  :meth:`keep_frames` cuts the index further (after a
+    frame found damaged while reading).
     """
 
     transformations = ()  # what AnalysisBase looks at before a parallel run
 
     def __init__(self, path, dt: float = 1.0, columns=("type", "x", "y", "c_rho"),
-                 batch_atoms: int = 400_000):
+                 batch_atoms: int = 400_000, on_corrupt: str = "raise"):
         self.filename = Path(path)
         if not self.filename.is_file():
             raise FileNotFoundError(f"dump file not found: {self.filename}")
@@ -250,6 +286,10 @@ class LammpsDump:
         self.batch_atoms = int(batch_atoms)
         self.warnings: list[str] = []
         self.truncated = False
+        if on_corrupt not in ("raise", "stop"):
+            raise ValueError(f"on_corrupt must be 'raise' or 'stop', got {on_corrupt!r}")
+        self.on_corrupt = on_corrupt
+        self.corrupt: DumpCorruptError | None = None
         self._fh = None
         self._index()
         self.set_columns(columns)
@@ -257,6 +297,9 @@ class LammpsDump:
     # -- indexing ------------------------------------------------------------------------
     def _index(self):
         recs = []
+        stop = self.on_corrupt == "stop"
+        corrupt = None  # (frame, reason, step, byte) of the first damaged frame (stop mode)
+        lines = 0  # atom lines of the last indexed frame seen so far (stop mode)
         with _open_binary(self.filename) as fh:
             buf, base, i, eof = b"", 0, 0, False
             while True:
@@ -266,7 +309,20 @@ class LammpsDump:
                         hdr = _parse_header(buf, j)
                     except (ValueError, IndexError) as exc:
                         hdr = exc
+                    if stop and recs and hdr is not None:
+                        # the previous frame ends here: did it have its atom lines?
+                        lines += buf.count(b"\n", i, j)
+                        if lines != recs[-1][3]:
+                            k = len(recs) - 1
+                            corrupt = (k, f"has {lines} atom lines, header says {recs[-1][3]}",
+                                       recs[-1][2], recs[-1][0])
+                            buf = buf[:j]
+                            break
+                        lines = 0
+                        i = j
                     if hdr is None and not eof:
+                        if stop:
+                            lines += buf.count(b"\n", i, j)
                         base += j
                         buf, i = buf[j:], 0
                         chunk = _read(fh, _CHUNK)
@@ -279,8 +335,14 @@ class LammpsDump:
                         buf = buf[:j]  # the previous frame ends where this header starts
                         break
                     if isinstance(hdr, Exception):
-                        raise ValueError(f"{self.filename}: malformed frame header at byte "
-                                         f"{base + j}: {hdr}") from hdr
+                        if stop:
+                            corrupt = (len(recs), f"malformed frame header: {hdr}", None,
+                                       base + j)
+                            buf = buf[:j]  # the previous frame ends where this header starts
+                            break
+                        raise DumpCorruptError(self.filename, len(recs),
+                                               f"malformed frame header at byte {base + j}: {hdr}",
+                                               byte=base + j) from hdr
                     step, n, lo, hi, cols, end = hdr
                     recs.append((base + j, base + end, step, n, lo, hi, cols))
                     i = end
@@ -288,6 +350,8 @@ class LammpsDump:
                 if eof:
                     break
                 keep = max(i, len(buf) - len(_KEY) + 1)
+                if stop and recs:
+                    lines += buf.count(b"\n", i, keep)
                 base += keep
                 buf, i = buf[keep:], 0
                 chunk = _read(fh, _CHUNK)
@@ -304,13 +368,27 @@ class LammpsDump:
         self.n_atoms = np.array([r[3] for r in recs], dtype=np.int64)
         self.box_lo = np.array([r[4] for r in recs], dtype=float).reshape(-1, 3)
         self.box_hi = np.array([r[5] for r in recs], dtype=float).reshape(-1, 3)
-        if recs and not self._frame_complete(len(recs) - 1, buf, base):
+        if corrupt is not None:
+            k, reason, step, byte = corrupt
+            self.corrupt = DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
+            self.keep_frames(k, f"{self.corrupt}; the {k} frames before it are kept, the rest of "
+                                f"the file is not read")
+        elif recs and not self._frame_complete(len(recs) - 1, buf, base):
             k = len(recs) - 1
             self._truncate(f"frame {k} (step {self.steps[k]}) has fewer than its "
                            f"{self.n_atoms[k]} atom lines at the end of the file and was dropped")
             for name in ("_offsets", "_atoms_offsets", "_ends", "steps", "n_atoms",
                          "box_lo", "box_hi"):
                 setattr(self, name, getattr(self, name)[:k])
+
+    def keep_frames(self, k: int, warning: str | None = None):
+        """Keep only the first k frames in the index (and say why in ``warnings``)."""
+        for name in ("_offsets", "_atoms_offsets", "_ends", "steps", "n_atoms",
+                     "box_lo", "box_hi"):
+            setattr(self, name, getattr(self, name)[:k])
+        if warning:
+            self.warnings.append(warning)
+            log.warning(warning)
 
     def _truncate(self, message):
         self.truncated = True
@@ -454,8 +532,10 @@ class LammpsDump:
                 block = raw[a:b]
                 n_lines = block.count(b"\n")
                 if n_lines != self.n_atoms[f]:
-                    raise ValueError(f"{self.filename}: frame {f} (step {self.steps[f]}) has "
-                                     f"{n_lines} atom lines, header says {self.n_atoms[f]}")
+                    raise DumpCorruptError(self.filename, int(f), f"has {n_lines} atom lines, "
+                                           f"header says {self.n_atoms[f]}",
+                                           step=int(self.steps[f]),
+                                           byte=int(self._offsets[f]))
                 blocks.append(block)
             k = m + 1
         counts = self.n_atoms[batch]
@@ -463,14 +543,31 @@ class LammpsDump:
         if counts.sum() == 0 or ncols == 0:
             table = np.empty((int(counts.sum()), ncols))
         else:
-            table = np.loadtxt(io.BytesIO(b"".join(blocks)), usecols=self._usecols,
-                               ndmin=2, dtype=float, comments=None)
+            try:
+                table = np.loadtxt(io.BytesIO(b"".join(blocks)), usecols=self._usecols,
+                                   ndmin=2, dtype=float, comments=None)
+            except ValueError:
+                self._raise_unreadable(batch, blocks)
         bounds = np.concatenate([[0], np.cumsum(counts)])
         for n, f in enumerate(batch):
             rows = table[bounds[n]:bounds[n + 1]]
             data = {c: rows[:, i] for i, c in enumerate(self.columns)}
             yield DumpFrame(int(f), int(self.steps[f]), float(self.steps[f] * self.dt),
                             self.box_lo[f], self.box_hi[f], data, int(counts[n]))
+
+    def _raise_unreadable(self, batch, blocks):
+        """A batch did not parse: raise DumpCorruptError for its first unreadable frame."""
+        for f, block in zip(batch, blocks):
+            if not block.strip():
+                continue
+            try:
+                np.loadtxt(io.BytesIO(block), usecols=self._usecols, ndmin=2, dtype=float,
+                           comments=None)
+            except ValueError as exc:
+                raise DumpCorruptError(self.filename, int(f), f"atom lines do not parse: {exc}",
+                                       step=int(self.steps[f]),
+                                       byte=int(self._offsets[f])) from None
+        raise DumpCorruptError(self.filename, int(batch[0]), "atom lines do not parse")
 
 
 def find_dump(run_dir, name: str):
@@ -715,8 +812,10 @@ class WallPressure(AnalysisBase):
         self.results.n_particles[slots] = np.bincount(slot, minlength=len(pending))
         bad = ~(rho > 0)
         if bad.any():
-            frame = pending[slot[np.argmax(bad)]][1]
-            raise ValueError(f"frame {frame}: non-positive or NaN density in c_rho")
+            first = pending[slot[np.argmax(bad)]]
+            raise DumpCorruptError(getattr(self._trajectory, "filename", "dump"), first[1],
+                                   "non-positive or NaN density in c_rho",
+                                   step=int(self.results.step[first[0]]))
         near = np.abs(x - self.x_wall) < R
         slot, x, y, rho = slot[near], x[near], y[near], rho[near]
         # Each particle reaches the probes within the chord |y_j - y_k| < c_k of the support
@@ -894,6 +993,11 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
     wall-dump frames over that many processes (MDAnalysis multiprocessing backend; identical
     results).  Truncated dumps lose only
     their last frame; the file's root attribute ``warnings_json`` lists what was dropped.
+    A dump damaged before its last frame (a frame without all its atom lines, a malformed
+    header, an unreadable atom line, a NaN density) is reduced up to the frame before the
+    damage, written with a warning naming the file and the frame, and then
+    :class:`DumpCorruptError` is raised (its ``results_path`` is the file written); damage in
+    the very first frame raises before anything is written.
     """
     from . import results as res
 
@@ -913,14 +1017,21 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
     if band is not None and probe_offset + 2.0 * float(d["h"]) > float(band) + 1e-12:
         warnings.append(f"probe_offset {probe_offset} m + support 2h reaches beyond the dump "
                         f"band {band} m: sums miss particles (widen output.probe_band)")
-    wp = WallPressure(wall_path, d["x_wall"] - probe_offset, d["probe_heights"], rho0=d["rho0"],
-                      c0=d["c0"], gamma=d["gamma"], h=d["h"], mass=d["mass"], dt=d["dt"], g=d["g"],
-                      kernel=kernel, alpha_cut=alpha_cut, wet_threshold=wet_threshold,
-                      y_swl=d["y_swl"], y_wall_toe=d["y_wall_toe"])
-    if n_workers > 1 and wp._trajectory.n_frames >= n_workers:
-        wp.run(backend="multiprocessing", n_workers=int(n_workers))
-    else:
-        wp.run()
+    def wall_pressure(reader):
+        if reader.n_frames == 0 and reader.corrupt is not None:
+            raise reader.corrupt  # no frame before the damaged one
+        wp = WallPressure(reader, d["x_wall"] - probe_offset, d["probe_heights"],
+                          rho0=d["rho0"], c0=d["c0"], gamma=d["gamma"], h=d["h"],
+                          mass=d["mass"], dt=d["dt"], g=d["g"], kernel=kernel,
+                          alpha_cut=alpha_cut, wet_threshold=wet_threshold, y_swl=d["y_swl"],
+                          y_wall_toe=d["y_wall_toe"])
+        if n_workers > 1 and wp._trajectory.n_frames >= n_workers:
+            wp.run(backend="multiprocessing", n_workers=int(n_workers))
+        else:
+            wp.run()
+        return wp
+
+    wp, corrupt = _good_frames(wall_path, d["dt"], wall_pressure)
     warnings += wp.results.warnings
     wp._trajectory.close()
 
@@ -939,8 +1050,10 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
 
     surface = None
     snap_path = find_dump(run_dir, SNAP_DUMP)
+    snap_corrupt = None
     if snap_path is not None:
-        surface = free_surface(snap_path, d["dx"], d["x_wall"], d["dt"])
+        surface, snap_corrupt = _good_frames(
+            snap_path, d["dt"], lambda reader: free_surface(reader, d["dx"], d["x_wall"], d["dt"]))
         warnings += surface.pop("warnings")
 
     out = Path(output) if output is not None else run_dir / RESULTS_H5
@@ -951,4 +1064,30 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
     res.write_results(out, wall=wp.results, paddle=paddle, surface=surface,
                       scene=meta.get("scene", {}), run_versions=meta.get("versions", {}),
                       attrs=attrs, warnings=warnings)
+    for err, kept in ((corrupt, int(wp.n_frames)),
+                      (snap_corrupt, len(surface["time"]) if surface else 0)):
+        if err is not None:
+            saved = DumpCorruptError(err.filename, err.frame, f"{err.reason}; the {kept} frames "
+                                     f"before it are reduced and saved in {out}",
+                                     step=err.step, byte=err.byte)
+            saved.results_path = out
+            raise saved from err
     return out
+
+
+def _good_frames(path, dt, reduce):
+    """reduce(LammpsDump of `path`) over the frames before the first damaged one.
+
+    Returns (what reduce returned, the DumpCorruptError of the damaged frame or None).  A frame
+    found damaged only while reading (an atom line that does not parse, a NaN density) makes
+    a second pass over the frames before it."""
+    reader = LammpsDump(path, dt=dt, columns=(), on_corrupt="stop")
+    try:
+        return reduce(reader), reader.corrupt
+    except DumpCorruptError as err:
+        reader.close()
+        if err.frame == 0:
+            raise
+        reader = LammpsDump(path, dt=dt, columns=(), on_corrupt="stop")
+        reader.keep_frames(err.frame, f"{err}; the {err.frame} frames before it are kept")
+        return reduce(reader), err
