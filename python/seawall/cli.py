@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from seawall.lammps import LammpsError
+from seawall.resume import ResumeError
 from seawall.scene import SceneError, load_scene
 
 
@@ -25,11 +26,44 @@ def _scene_with_overrides(args) -> "object":
 def cmd_run(args) -> int:
     from seawall.pipeline import Progress, run_scene
 
+    if args.resume:
+        return _resume(args)
+    if not args.scene:
+        print("seawall run: give a scene file, or --resume RUN_DIR", file=sys.stderr)
+        return 2
     scene = _scene_with_overrides(args)
     run_dir = Path(args.out) if args.out else Path("runs") / scene.name
     print(f"seawall run: {scene.name} -> {run_dir} on {scene.run.ranks} rank(s)", file=sys.stderr)
     result = run_scene(scene, run_dir, progress=Progress(scene.time.t_end))
     print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir}", file=sys.stderr)
+    if args.reduce or args.plot:
+        cmd_reduce(argparse.Namespace(run_dir=run_dir))
+    if args.plot:
+        cmd_plot(argparse.Namespace(run_dir=run_dir))
+    return 0
+
+
+def _resume(args) -> int:
+    import json
+
+    from seawall.pipeline import Progress, resume_run
+
+    clash = [flag for flag, v in (("SCENE", args.scene), ("--dx", args.dx), ("--t-end", args.t_end),
+                                  ("--out", args.out)) if v is not None]
+    if clash:
+        print(f"seawall run --resume: {', '.join(clash)} cannot be changed on a resume (it "
+              "continues the run as run.json describes it)", file=sys.stderr)
+        return 2
+    run_dir = Path(args.resume)
+    meta_path = run_dir / "run.json"
+    t_end = json.loads(meta_path.read_text())["scene"]["time"]["t_end"] if meta_path.is_file() \
+        else float("nan")
+    print(f"seawall run: resuming {run_dir}", file=sys.stderr)
+    result = resume_run(run_dir, np=args.np, progress=Progress(t_end))
+    resumed = json.loads(meta_path.read_text())["resumes"][-1]
+    print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir} (resumed at step "
+          f"{resumed['step']}, t = {resumed['time']:.6g} s, from {resumed['restart']})",
+          file=sys.stderr)
     if args.reduce or args.plot:
         cmd_reduce(argparse.Namespace(run_dir=run_dir))
     if args.plot:
@@ -93,7 +127,10 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
 
     run = sub.add_parser("run", help="run a scene (TOML) with inputs/wave.in under mpirun")
-    run.add_argument("scene", help="scene file, e.g. inputs/scenes/seawall_paper.toml")
+    run.add_argument("scene", nargs="?",
+                     help="scene file, e.g. inputs/scenes/seawall_paper.toml (not with --resume)")
+    run.add_argument("--resume", metavar="RUN_DIR",
+                     help="continue a killed run from its newest complete restart file")
     run.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
     run.add_argument("--dx", type=float, help="particle spacing [m] (overrides resolution.dx)")
     run.add_argument("--t-end", type=float, help="simulated time [s] (overrides time.t_end)")
@@ -148,6 +185,9 @@ def main(argv: list[str] | None = None) -> int:
     except FileNotFoundError as err:
         print(f"seawall: {err}", file=sys.stderr)
         return 4
+    except ResumeError as err:
+        print(f"seawall: {err}", file=sys.stderr)
+        return 5
 
 
 if __name__ == "__main__":

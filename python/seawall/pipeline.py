@@ -108,7 +108,7 @@ def run_scene(scene: Scene, run_dir: Path | str, *, np: int | None = None,
     LAMMPS' ERROR line; a stop by the run guard (fix sph/guard) raises its subclass
     seawall.guards.GuardError, led by the guard's line (cause, time, step, particle) and with
     that line parsed in ``.stop``. Nothing is deleted: the dumps hold every frame written
-    before the stop, the restart files stay.
+    before the stop, the restart files stay (resume with seawall.pipeline.resume_run).
     """
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -131,3 +131,29 @@ def _run_wave(script: Path, run_dir: Path, ranks: int, variables: dict,
     except LammpsError as err:
         raise explain(err, tail(run_dir / "lammps.out")) from None
 
+
+def resume_run(run_dir: Path | str, *, np: int | None = None,
+               progress: Callable[[str], None] | None = None,
+               timeout: float | None = None) -> RunResult:
+    """Continue a killed run in `run_dir` from its newest complete restart file.
+
+    Uses the run's own wave.in and the -var values recorded in run.json, plus
+    ``-var restart FILE``; outputs written at or after the restart step are cut off first and
+    the resumed run appends to them (seawall.resume), so an uninterrupted and a resumed run
+    have the same frames. `np` defaults to the scene's ranks (a restart file is read on any
+    number of ranks). Errors as run_scene; seawall.resume.ResumeError if there is nothing to
+    resume from.
+    """
+    from seawall.resume import ResumeError, prepare_resume  # noqa: PLC0415
+
+    run_dir = Path(run_dir)
+    script = run_dir / "wave.in"
+    if not script.is_file():
+        raise ResumeError(f"cannot resume {run_dir}: it has no wave.in (the run's own copy)")
+    if "label resume" not in script.read_text():
+        raise ResumeError(f"cannot resume {run_dir}: its wave.in predates -var restart")
+    meta, info = prepare_resume(run_dir)
+    ranks = int(meta["scene"].get("run", {}).get("ranks", 1)) if np is None else np
+    variables = {**meta["lammps_vars"], "restart": info.path.name}
+    result = _run_wave(script, run_dir, ranks, variables, progress, timeout)
+    return RunResult(run_dir=run_dir, lammps=result)
