@@ -306,10 +306,10 @@ void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
     if (cause == NONFINITE) {
       if (finite) continue;
       const double fields[7] = {xi, yi, x[i][2], v[i][0], v[i][1], v[i][2], r};
-      int k = 0;
-      while (k < 6 && std::isfinite(fields[k])) k++;
+      int k = 0;    // the first non-finite field; 7: all finite, |v|^2 overflows
+      while (k < 7 && std::isfinite(fields[k])) k++;
       severity = -static_cast<double>(tag[i]);    // the lowest id
-      value = fields[k];
+      value = (k < 7) ? fields[k] : vsq;
       extra = k;
     } else if (!finite) {
       continue;
@@ -355,7 +355,8 @@ void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
   std::string detail;
   if (cause == NONFINITE) {
     static const char *const field[7] = {"x", "y", "z", "vx", "vy", "vz", "rho"};
-    detail = fmt::format("{} = {}", field[static_cast<int>(extra)], value);
+    const int k = static_cast<int>(extra);
+    detail = (k < 7) ? fmt::format("{} = {}", field[k], value) : std::string("|v|^2 overflows");
   } else if (cause == BED) {
     detail = fmt::format("{:.6g} below the bed y_b = {:.9g} (tolerance {:.6g})", value, extra,
                          bed_tol);

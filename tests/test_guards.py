@@ -363,3 +363,8 @@ def test_steps_with_output_are_checked_too(tmp_path):
         assert lmp.extract_fix("g", 0, 1, 0) == 5.0
     finally:
         lmp.close()
+
+
+def test_a_speed_whose_square_overflows_is_nonfinite():
+    stop = guard_stop("set atom 3 vx 1e200")
+    assert (stop.cause, stop.atom, stop.detail) == ("nonfinite", 3, "|v|^2 overflows")
