@@ -37,7 +37,9 @@ def cmd_run(args) -> int:
     result = run_scene(scene, run_dir, progress=Progress(scene.time.t_end))
     print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir}", file=sys.stderr)
     if args.reduce or args.plot:
-        cmd_reduce(argparse.Namespace(run_dir=run_dir))
+        rc = cmd_reduce(argparse.Namespace(run_dir=run_dir))
+        if rc:
+            return rc  # a damaged dump: say so in the exit code too
     if args.plot:
         cmd_plot(argparse.Namespace(run_dir=run_dir))
     return 0
@@ -65,7 +67,9 @@ def _resume(args) -> int:
           f"{resumed['step']}, t = {resumed['time']:.6g} s, from {resumed['restart']})",
           file=sys.stderr)
     if args.reduce or args.plot:
-        cmd_reduce(argparse.Namespace(run_dir=run_dir))
+        rc = cmd_reduce(argparse.Namespace(run_dir=run_dir))
+        if rc:
+            return rc  # a damaged dump: say so in the exit code too
     if args.plot:
         cmd_plot(argparse.Namespace(run_dir=run_dir))
     return 0
