@@ -106,6 +106,19 @@ def cmd_validate(args) -> int:
     return 0
 
 
+def cmd_bench(args) -> int:
+    if args.what == "envelope":
+        from seawall.envelope import envelope
+
+        csv_path, png, cells = envelope(args.out or "runs/envelope", workers=args.workers)
+        for c in cells:
+            print(f"{c.parameter:17s} {c.value:6g}  {c.status:9s} t = {c.time:6.2f} s  "
+                  f"max |v| = {c.max_speed:6.3g} m/s  rho in [{c.rho_min:.5g}, {c.rho_max:.5g}]"
+                  f"  {c.detail}")
+        print(f"csv: {csv_path}\nmap: {png}")
+    return 0
+
+
 def cmd_reduce(args) -> int:
     from seawall.reduce import DumpCorruptError, reduce_run
 
@@ -165,6 +178,12 @@ def build_parser() -> argparse.ArgumentParser:
     val.add_argument("--case", action="append", choices=("hydrostatic", "front", "p1"),
                      help="run only this case (repeatable)")
     val.set_defaults(func=cmd_validate)
+
+    bench = sub.add_parser("bench", help="benchmarks: envelope (stability map)")
+    bench.add_argument("what", choices=("envelope",))
+    bench.add_argument("--out", help="output directory (default runs/<what>)")
+    bench.add_argument("--workers", type=int, default=2, help="runs at once (1 rank each)")
+    bench.set_defaults(func=cmd_bench)
 
     red = sub.add_parser("reduce", help="dumps of a run directory -> results.h5 (wall pressures)")
     red.add_argument("run_dir")

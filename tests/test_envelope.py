@@ -1,0 +1,32 @@
+"""The stability-envelope benchmark's cells are valid scenes and its map draws (no LAMMPS here;
+the guard stops themselves are tested in test_guards.py)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from seawall import envelope as E
+
+
+@pytest.mark.parametrize("parameter", list(E.SWEEPS))
+def test_every_cell_is_a_valid_scene(parameter):
+    for value in E.SWEEPS[parameter]:
+        s = E.cell_scene(parameter, value)
+        assert s.run.ranks == 1 and s.time.t_end == E.T_END
+        assert s.output.snapshot_interval == 0.0 and s.output.restart_interval == 0.0
+    s = E.cell_scene(parameter, E.SWEEPS[parameter][-1])
+    expected = {"amplitude_factor": ("paddle", "amplitude", 0.5 * E.SWEEPS[parameter][-1]),
+                "omega": ("paddle", "omega", 15.0), "dx": ("resolution", "dx", 0.1),
+                "cfl": ("time", "cfl", 0.5), "mach": ("fluid", "mach", 0.2)}[parameter]
+    assert getattr(getattr(s, expected[0]), expected[1]) == expected[2]
+
+
+def test_the_map_draws_stable_and_stopped_cells(tmp_path):
+    nan = math.nan
+    cells = [E.Cell("cfl", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, "", 1.0),
+             E.Cell("cfl", 0.5, "speed", 0.05, nan, nan, nan, nan, nan, "|v| = 90", 1.0),
+             E.Cell("mach", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, "", 1.0)]
+    png = E.plot_envelope(cells, tmp_path / "map.png", 8.0)
+    assert png.stat().st_size > 5000
