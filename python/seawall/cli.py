@@ -36,10 +36,15 @@ def cmd_run(args) -> int:
     print(f"seawall run: {scene.name} -> {run_dir} on {scene.run.ranks} rank(s)", file=sys.stderr)
     result = run_scene(scene, run_dir, progress=Progress(scene.time.t_end))
     print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir}", file=sys.stderr)
+    return _after_run(args, run_dir)
+
+
+def _after_run(args, run_dir: Path) -> int:
+    """--reduce / --plot after a (resumed) run; a damaged dump's exit code is passed on."""
     if args.reduce or args.plot:
         rc = cmd_reduce(argparse.Namespace(run_dir=run_dir))
         if rc:
-            return rc  # a damaged dump: say so in the exit code too
+            return rc
     if args.plot:
         cmd_plot(argparse.Namespace(run_dir=run_dir))
     return 0
@@ -66,13 +71,7 @@ def _resume(args) -> int:
     print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir} (resumed at step "
           f"{resumed['step']}, t = {resumed['time']:.6g} s, from {resumed['restart']})",
           file=sys.stderr)
-    if args.reduce or args.plot:
-        rc = cmd_reduce(argparse.Namespace(run_dir=run_dir))
-        if rc:
-            return rc  # a damaged dump: say so in the exit code too
-    if args.plot:
-        cmd_plot(argparse.Namespace(run_dir=run_dir))
-    return 0
+    return _after_run(args, run_dir)
 
 
 def cmd_prepare(args) -> int:
