@@ -30,6 +30,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "group_types.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -147,33 +148,18 @@ void FixSPHWallPressure::init()
   if (!force->pair)
     error->all(FLERR, "Fix {} needs pair sph/taitwater between fluid and boundary types", style);
 
-  // which types occur in each group; an atom in both groups is an input error
+  // an atom in both groups is an input error
   const int ntypes = atom->ntypes;
-  int *mask = atom->mask;
-  int *type = atom->type;
-  int *in_fluid = new int[ntypes + 1]();
-  int *in_bound = new int[ntypes + 1]();
-  int nboth = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (mask[i] & fgroupbit) in_fluid[type[i]] = 1;
-    if (mask[i] & groupbit) in_bound[type[i]] = 1;
-    if ((mask[i] & fgroupbit) && (mask[i] & groupbit)) nboth++;
-  }
-  int *all_fluid = new int[ntypes + 1]();
-  int *all_bound = new int[ntypes + 1]();
-  int nboth_all = 0;
-  MPI_Allreduce(in_fluid, all_fluid, ntypes + 1, MPI_INT, MPI_MAX, world);
-  MPI_Allreduce(in_bound, all_bound, ntypes + 1, MPI_INT, MPI_MAX, world);
-  MPI_Allreduce(&nboth, &nboth_all, 1, MPI_INT, MPI_SUM, world);
+  const Seawall::GroupTypes types = Seawall::group_types(lmp, fgroupbit, groupbit);
   std::string problem;
-  if (nboth_all)
+  if (types.in_both)
     problem = fmt::format("{} atoms are in both the fluid group {} and the boundary group {}",
-                          nboth_all, fgroup_id, group->names[igroup]);
+                          types.in_both, fgroup_id, group->names[igroup]);
 
   // kernel support: given, or the pair cutoff between fluid types (pair sph/taitwater's h)
   if (problem.empty() && !support_given) {
     for (int it = 1; it <= ntypes && problem.empty(); it++) {
-      if (!all_fluid[it]) continue;
+      if (!types.fluid[it]) continue;
       const double cut = std::sqrt(force->pair->cutsq[it][it]);
       if (support <= 0.0) support = cut;
       else if (std::fabs(cut - support) > 1.0e-12 * support)
@@ -186,18 +172,14 @@ void FixSPHWallPressure::init()
   }
   // the neighbor list only holds type pairs the pair style gives a cutoff: every
   // fluid-boundary type pair must cover the kernel support, or neighbours would be missed
-  for (int it = 1; it <= ntypes && problem.empty(); it++) {
-    for (int jt = 1; jt <= ntypes && problem.empty(); jt++) {
-      if (!all_fluid[it] || !all_bound[jt]) continue;
-      const double cutsq = force->pair->cutsq[it][jt];
-      if (cutsq < support * support * (1.0 - 1.0e-12))
-        problem = fmt::format("the pair cutoff {} between fluid type {} and boundary type {} is "
-                              "shorter than the kernel support {}: give that type pair pair "
-                              "sph/taitwater with cutoff = support", std::sqrt(cutsq), it, jt,
-                              support);
-    }
+  if (problem.empty()) {
+    const auto [it, jt] = Seawall::short_type_pair(lmp, types, support, 1.0e-12);
+    if (it)
+      problem = fmt::format("the pair cutoff {} between fluid type {} and boundary type {} is "
+                            "shorter than the kernel support {}: give that type pair pair "
+                            "sph/taitwater with cutoff = support",
+                            std::sqrt(force->pair->cutsq[it][jt]), it, jt, support);
   }
-  delete[] in_fluid; delete[] in_bound; delete[] all_fluid; delete[] all_bound;
   if (!problem.empty()) error->all(FLERR, "Fix {}: {}", style, problem);
 
   neighbor->add_request(this, NeighConst::REQ_FULL);

@@ -27,6 +27,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "group_types.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -118,43 +119,20 @@ void FixWallSPHLJ::init()
                "boundary types (e.g. pair_style hybrid/overlay ... zero), so that the neighbor "
                "list holds those pairs", style, r0);
 
-  // which types occur in each group; an atom in both groups is an input error
-  const int ntypes = atom->ntypes;
-  int *mask = atom->mask;
-  int *type = atom->type;
-  int *in_fluid = new int[ntypes + 1]();
-  int *in_bound = new int[ntypes + 1]();
-  int nboth = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (mask[i] & groupbit) in_fluid[type[i]] = 1;
-    if (mask[i] & bgroupbit) in_bound[type[i]] = 1;
-    if ((mask[i] & groupbit) && (mask[i] & bgroupbit)) nboth++;
-  }
-  int *all_fluid = new int[ntypes + 1]();
-  int *all_bound = new int[ntypes + 1]();
-  int nboth_all = 0;
-  MPI_Allreduce(in_fluid, all_fluid, ntypes + 1, MPI_INT, MPI_MAX, world);
-  MPI_Allreduce(in_bound, all_bound, ntypes + 1, MPI_INT, MPI_MAX, world);
-  MPI_Allreduce(&nboth, &nboth_all, 1, MPI_INT, MPI_SUM, world);
-  if (nboth_all)
+  // an atom in both groups is an input error
+  const Seawall::GroupTypes types = Seawall::group_types(lmp, groupbit, bgroupbit);
+  if (types.in_both)
     error->all(FLERR, "Fix {}: {} atoms are in both the fluid group {} and the boundary group {}",
-               style, nboth_all, group->names[igroup], bgroup_id);
+               style, types.in_both, group->names[igroup], bgroup_id);
 
   // the fix's neighbor list only holds type pairs the pair style gives a cutoff:
   // every fluid-boundary type pair must reach r0, or pairs would be missed silently
-  for (int it = 1; it <= ntypes; it++) {
-    for (int jt = 1; jt <= ntypes; jt++) {
-      if (!all_fluid[it] || !all_bound[jt]) continue;
-      const double cutsq = force->pair->cutsq[it][jt];
-      if (cutsq < r0sq) {
-        delete[] in_fluid; delete[] in_bound; delete[] all_fluid; delete[] all_bound;
-        error->all(FLERR, "Fix {} range r0 = {} exceeds the pair cutoff {} between fluid type {} "
-                   "and boundary type {}: give that type pair a cutoff >= r0 (e.g. pair_style "
-                   "hybrid/overlay with zero)", style, r0, std::sqrt(cutsq), it, jt);
-      }
-    }
-  }
-  delete[] in_fluid; delete[] in_bound; delete[] all_fluid; delete[] all_bound;
+  const auto [it, jt] = Seawall::short_type_pair(lmp, types, r0);
+  if (it)
+    error->all(FLERR, "Fix {} range r0 = {} exceeds the pair cutoff {} between fluid type {} "
+               "and boundary type {}: give that type pair a cutoff >= r0 (e.g. pair_style "
+               "hybrid/overlay with zero)", style, r0, std::sqrt(force->pair->cutsq[it][jt]), it,
+               jt);
 
   neighbor->add_request(this, NeighConst::REQ_FULL);
 }
