@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from seawall.runtime import open_lammps
 
@@ -39,3 +40,20 @@ def forces_by_id(lmp) -> np.ndarray:
 
 def sim_time(lmp) -> float:
     return float(lmp.get_thermo("time"))
+
+
+def lammps_error(setup, *commands: str) -> str:
+    """The message of the error `commands` raise after `setup`, a script or a function of the
+    LAMMPS instance (the calling test fails if none is raised)."""
+    lmp = new_lammps()
+    try:
+        if callable(setup):
+            setup(lmp)
+        else:
+            lmp.commands_string(setup)
+        with pytest.raises(Exception) as info:
+            for c in commands:
+                lmp.command(c)
+        return str(info.value)
+    finally:
+        lmp.close()

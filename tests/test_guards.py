@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import lmp_util
 from lmp_util import new_lammps
 
 from seawall.cli import main
@@ -39,15 +40,7 @@ set group fluid sph/rho 1000
 
 def lammps_error(*commands: str, base: str = BASE) -> str:
     """The message of the error the commands raise (the test fails if none is raised)."""
-    lmp = new_lammps()
-    try:
-        lmp.commands_string(base)
-        with pytest.raises(Exception) as info:
-            for c in commands:
-                lmp.command(c)
-        return str(info.value)
-    finally:
-        lmp.close()
+    return lmp_util.lammps_error(base, *commands)
 
 
 @pytest.mark.parametrize("arguments, expected", [

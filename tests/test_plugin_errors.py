@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from lmp_util import box_2d, new_lammps
+from lmp_util import box_2d, lammps_error
 
 BASE = """
 mass * 1.0
@@ -14,17 +14,13 @@ group bound type 2
 """
 
 
+def two_atom_box(lmp) -> None:
+    box_2d(lmp, -1, 1, -1, 1, 2)
+    lmp.commands_string(BASE)
+
+
 def error_of(*commands: str) -> str:
-    lmp = new_lammps()
-    try:
-        box_2d(lmp, -1, 1, -1, 1, 2)
-        lmp.commands_string(BASE)
-        with pytest.raises(Exception) as info:
-            for c in commands:
-                lmp.command(c)
-        return str(info.value)
-    finally:
-        lmp.close()
+    return lammps_error(two_atom_box, *commands)
 
 
 @pytest.mark.parametrize("command, expected", [
