@@ -196,20 +196,16 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    # exit codes (README): 2 invalid scene, 3 LAMMPS failure or guard stop, 4 missing file,
+    # 5 nothing to resume (6, a damaged dump, comes from cmd_reduce)
+    failures = ((SceneError, 2, "invalid scene:\n"), (LammpsError, 3, ""),
+                (FileNotFoundError, 4, ""), (ResumeError, 5, ""))
     try:
         return args.func(args)
-    except SceneError as err:
-        print(f"seawall: invalid scene:\n{err}", file=sys.stderr)
-        return 2
-    except LammpsError as err:
-        print(f"seawall: {err}", file=sys.stderr)
-        return 3
-    except FileNotFoundError as err:
-        print(f"seawall: {err}", file=sys.stderr)
-        return 4
-    except ResumeError as err:
-        print(f"seawall: {err}", file=sys.stderr)
-        return 5
+    except tuple(kind for kind, _, _ in failures) as err:
+        code, prefix = next((c, p) for kind, c, p in failures if isinstance(err, kind))
+        print(f"seawall: {prefix}{err}", file=sys.stderr)
+        return code
 
 
 if __name__ == "__main__":
