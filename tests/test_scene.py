@@ -72,7 +72,7 @@ def test_paper_lammps_vars(paper_scene):
     assert set(v) == set(
         "dx hfac rho0 c0 visc g xleft x0 L xtoe slope ds wall_h paddle_h ytop paddle A lambda "
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
-        "restart_every thermo_every fill adami vmax".split())
+        "restart_every thermo_every fill adami vmax pairsph".split())
     d = derived(paper_scene)
     assert v["paddle"] == "1"
     assert float(v["dt"]) == d["dt"]  # exact: repr round-trips
@@ -336,3 +336,12 @@ def test_probe_band_default_and_override(paper_with):
     with pytest.raises(SceneError) as info:
         paper_with({"resolution.dx": 0.1, "output.probe_band": 0.2})
     assert info.value.fields == ["output.probe_band"]
+
+
+def test_kernel_choice_is_checked_and_reaches_the_pair_style(paper_scene):
+    assert paper_scene.resolution.kernel == "lucy"
+    assert lammps_vars(paper_scene)["pairsph"] == "sph/taitwater"
+    assert lammps_vars(paper_scene.replace({"resolution.kernel": "cubic"}))["pairsph"] == \
+        "sph/taitwater/cubic"
+    with pytest.raises(SceneError, match=r"resolution\.kernel"):
+        paper_scene.replace({"resolution.kernel": "wendland"})

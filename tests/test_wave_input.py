@@ -38,6 +38,9 @@ def test_wave_in_defaults_are_the_paper_scene_at_coarse_dx(two_runs):
     resolved = read_resolved(hand / "resolved.vars")
     expected = lammps_vars(scene)
     for name, value in expected.items():
+        if name == "pairsph":  # the one text variable
+            assert resolved[name] == value
+            continue
         assert float(resolved[name]) == pytest.approx(float(value), rel=1e-12, abs=1e-15), name
     assert int(resolved["nsteps"]) == derived(scene)["n_steps"]
 
@@ -46,6 +49,9 @@ def test_python_vars_reach_lammps_unchanged(two_runs):
     scene, _, piped = two_runs
     resolved = read_resolved(piped / "resolved.vars")
     for name, value in lammps_vars(scene).items():
+        if name == "pairsph":
+            assert resolved[name] == value
+            continue
         assert float(resolved[name]) == pytest.approx(float(value), rel=1e-15, abs=0), name
 
 
@@ -101,3 +107,23 @@ def test_scene_without_paddle_or_snapshots_emits_no_such_commands(tmp_path):
     assert counts["paddle"] == 0
     log = "\n".join(executed)
     assert f"{counts['walls']} atoms in group walls" in log and "0 atoms in group paddle" in log
+
+
+@pytest.mark.parametrize("treatment", ["lj", "lj+adami"])
+def test_cubic_kernel_scene_runs_the_cubic_pair_style(tmp_path, treatment):
+    """resolution.kernel = "cubic" puts pair sph/taitwater/cubic on every SPH type pair (also
+    the Adami wall layers); the tank at rest stays at rest for 300 steps."""
+    scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
+        {"resolution.kernel": "cubic", "walls.treatment": treatment})
+    assert lammps_vars(scene)["pairsph"] == "sph/taitwater/cubic"
+    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+               variables={**lammps_vars(scene), "run_steps": 300}, timeout=300)
+    executed = (tmp_path / "log.lammps").read_text().splitlines()
+    assert "pair_style   hybrid sph/taitwater/cubic zero" in "\n".join(executed)
+    coeffs = [line for line in executed if line.startswith("pair_coeff") and "sph/" in line]
+    assert coeffs and all("sph/taitwater/cubic" in line for line in coeffs)
+    thermo = parse_thermo("\n".join(executed))[-1]
+    assert thermo["Atoms"][-1] == thermo["Atoms"][0]
+    # at rest: the peak speed stays a small fraction of sqrt(g H) (settling of the lattice)
+    H = scene.geometry.ds
+    assert float(np.max(thermo["v_vmax_now"])) < 0.1 * np.sqrt(scene.fluid.g * H)

@@ -38,7 +38,7 @@ def run_metadata(scene: Scene) -> dict:
     d.update(rho0=scene.fluid.rho0, gamma=scene.fluid.gamma, g=scene.fluid.g,
              dx=scene.resolution.dx, x0=scene.geometry.x0,
              probe_heights=[float(y) for y in geometry.probe_heights(scene)],
-             t_end=scene.time.t_end, kernel="lucy", dimension=2)
+             t_end=scene.time.t_end, kernel=scene.resolution.kernel, dimension=2)
     d["guard"] = guard_settings(scene)  # fix sph/guard's bounds (wave.in's run guard block)
     p = scene.paddle
     d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=p.amplitude,

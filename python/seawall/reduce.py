@@ -979,13 +979,14 @@ def load_run_json(run_dir):
     return meta
 
 
-def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_threshold=0.2,
+def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshold=0.2,
                n_workers: int = 1, probe_offset: float = 0.0):
     """Reduce a run directory to results.h5 (or `output`) and return its path.
 
     Reads run.json, runs :class:`WallPressure` on dump.wall.lammpstrj(.gz), reads paddle.dat
     (if present), computes the free surface from dump.snap.lammpstrj(.gz) (if present) and
-    writes everything with :func:`seawall.results.write_results`.  probe_offset [m] sets the
+    writes everything with :func:`seawall.results.write_results`.  kernel None: the run's
+    own (run.json derived kernel, "lucy" for runs that predate it).  probe_offset [m] sets the
     probes back from the wall face into the fluid (x_wall - probe_offset): with the offset at
     least h the Shepard sum no longer sits on the near-wall particle layer (the alpha_cut
     estimator assumes a probe on the face, so it is not meaningful then; the file records the
@@ -1006,6 +1007,8 @@ def reduce_run(run_dir, output=None, *, kernel="lucy", alpha_cut=2.0, wet_thresh
     run_dir = Path(run_dir)
     meta = load_run_json(run_dir)
     d = meta["derived"]
+    if kernel is None:
+        kernel = d.get("kernel", "lucy")
     wall_path = find_dump(run_dir, WALL_DUMP)
     if wall_path is None:
         raise FileNotFoundError(f"no {WALL_DUMP}(.gz) in {run_dir}")

@@ -145,10 +145,15 @@ class Resolution:
 
     dx         initial particle spacing [m] (fluid lattice).
     h_over_dx  smoothing length h / dx [-]; paper convention: the kernel support is 2h.
+    kernel     "lucy" (LAMMPS' stock pair sph/taitwater) or "cubic" (the paper's eq. 2
+               spline, pair sph/taitwater/cubic of our plugin); both have support 2h.  The
+               reducer's probe kernel follows it.
     """
 
     dx: float = _num("m", "initial particle spacing")
     h_over_dx: float = _num("-", "smoothing length h / dx (kernel support 2h)", 1.3)
+    kernel: str = _num("-", "SPH kernel: lucy (stock) or cubic (eq. 2)", "lucy",
+                       "choice:lucy|cubic")
 
     def __post_init__(self):
         _coerce(self)
@@ -776,7 +781,7 @@ LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
-    "thermo_every", "fill", "adami", "vmax",
+    "thermo_every", "fill", "adami", "vmax", "pairsph",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -798,7 +803,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
     script still parses.  Units SI, as in the scene.
     """
     d = derived(scene)
-    g, f, p = scene.geometry, scene.fluid, scene.paddle
+    g, f, p, r = scene.geometry, scene.fluid, scene.paddle, scene.resolution
     out = {
         "dx": scene.resolution.dx, "hfac": scene.resolution.h_over_dx, "rho0": f.rho0,
         "c0": d["c0"], "visc": f.alpha, "g": f.g, "xleft": g.x_left, "x0": g.x0, "L": g.L,
@@ -814,6 +819,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "fill": g.fill_length if g.fill_length is not None else g.L,
         "adami": 1 if scene.walls.treatment == "lj+adami" else 0,
         "vmax": f.v_max,  # design speed: with c0 the Mach number of the run guard's bounds
+        "pairsph": {"lucy": "sph/taitwater", "cubic": "sph/taitwater/cubic"}[r.kernel],
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
-    return {k: _lmp(v) for k, v in out.items()}
+    return {k: v if isinstance(v, str) else _lmp(v) for k, v in out.items()}
