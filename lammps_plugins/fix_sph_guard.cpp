@@ -14,7 +14,10 @@
      paddle     lies behind the paddle face (x < x_p(t) - tol, x_p read from
                 the paddle fix) below the paddle top,
      density    has rho outside [rhomin, rhomax],
-     speed      moves faster than vmax.
+     speed      moves faster than vmax,
+     noise      (the whole group) the rms of rho/rho0 - 1 exceeds a bound: a
+                run past its stability limit fills the fluid with density
+                noise long before single particles pass the bounds above.
 
    The loop only counts offenders and keeps the worst one per cause; one
    MPI_Allreduce of the counts follows. Only when something is wrong, the
@@ -47,14 +50,15 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static const char *const cause_name[FixSPHGuard::NCAUSE] = {
-    "nonfinite", "lost", "bed", "wall", "paddle", "density", "speed"};
+    "nonfinite", "lost", "bed", "wall", "paddle", "density", "speed", "noise"};
 
 /* ---------------------------------------------------------------------- */
 
 FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), paddle_id(nullptr), paddle_fix(nullptr)
 {
-  rho_flag = vmax_flag = bed_flag = wall_flag = paddle_flag = 0;
+  rho_flag = vmax_flag = bed_flag = wall_flag = paddle_flag = noise_flag = 0;
+  noise_rho0 = noise_max = 0.0;
   lost_flag = 1;
   rhomin = rhomax = vmax = vmaxsq = 0.0;
   xtoe = slope = bed_tol = xwall = ycrest = wall_tol = ypaddle = paddle_tol = 0.0;
@@ -117,6 +121,17 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix {} paddle tolerance tol = {} must be >= 0", style, arg[iarg + 3]);
       paddle_flag = 1;
       iarg += 4;
+    } else if (strcmp(arg[iarg], "noise") == 0) {
+      need(iarg, 2, "rho0 [mass/volume] bound [-]");
+      noise_rho0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      noise_max = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (noise_rho0 <= 0.0)
+        error->all(FLERR, "Fix {} noise rho0 = {} must be > 0", style, arg[iarg + 1]);
+      if (noise_max <= 0.0)
+        error->all(FLERR, "Fix {} noise bound = {} must be > 0 (an rms of rho/rho0 - 1)", style,
+                   arg[iarg + 2]);
+      noise_flag = 1;
+      iarg += 3;
     } else if (strcmp(arg[iarg], "lost") == 0) {
       need(iarg, 1, "yes or no");
       lost_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -126,12 +141,12 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
-  if (rho_flag && !atom->rho_flag)
-    error->all(FLERR, "Fix {} keyword rho needs an atom style with a density (atom_style sph)",
-               style);
+  if ((rho_flag || noise_flag) && !atom->rho_flag)
+    error->all(FLERR, "Fix {} keyword {} needs an atom style with a density (atom_style sph)",
+               style, rho_flag ? "rho" : "noise");
 
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
   ninitial = nchecks = 0;
@@ -139,6 +154,7 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
   vsqmax = t_vmax = 0.0;
   rhomin_seen = DBL_MAX;
   rhomax_seen = -DBL_MAX;
+  noise_last = noise_peak = t_noise_peak = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -184,6 +200,7 @@ void FixSPHGuard::setup(int /*vflag*/)
   vsqmax = t_vmax = 0.0;
   rhomin_seen = DBL_MAX;
   rhomax_seen = -DBL_MAX;
+  noise_last = noise_peak = t_noise_peak = 0.0;
   check();
 }
 
@@ -218,6 +235,7 @@ void FixSPHGuard::check()
   // count[NCAUSE] = atoms of the group on this rank
   bigint count[NCAUSE + 1] = {0};
   double vsq_here = 0.0, rlo = rhomin_seen, rhi = rhomax_seen;
+  double dev2 = 0.0;    // sum of (rho/rho0 - 1)^2 (noise)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -235,6 +253,11 @@ void FixSPHGuard::check()
     if (paddle_flag && xi < xpad_lim && yi < ypaddle) count[PADDLE]++;
     if (rho_flag && (r < rhomin || r > rhomax)) count[DENSITY]++;
     if (vmax_flag && vsq > vmaxsq) count[SPEED]++;
+    if (noise_flag) {
+      const double dev = r / noise_rho0 - 1.0;
+      dev2 += dev * dev;
+      if (std::fabs(dev) > noise_max) count[NOISE]++;    // reported only if the rms fails
+    }
     if (vsq > vsq_here) vsq_here = vsq;
     if (r < rlo) rlo = r;
     if (r > rhi) rhi = r;
@@ -255,6 +278,20 @@ void FixSPHGuard::check()
 
   all[LOST] = (lost_flag && all[NCAUSE] < ninitial) ? ninitial - all[NCAUSE] : 0;
   if (all[NCAUSE] > ninitial) ninitial = all[NCAUSE];    // atoms were added (create_atoms)
+
+  if (noise_flag) {
+    // a group-wide figure: one more reduction of one double (every rank gets the same rms)
+    double dev2_all = 0.0;
+    MPI_Allreduce(&dev2, &dev2_all, 1, MPI_DOUBLE, MPI_SUM, world);
+    noise_last = all[NCAUSE] > 0 ? std::sqrt(dev2_all / static_cast<double>(all[NCAUSE])) : 0.0;
+    if (noise_last > noise_peak) {
+      noise_peak = noise_last;
+      t_noise_peak = last_check_time;
+    }
+    // a non-finite rms is the nonfinite cause's to report
+    all[NOISE] = (std::isfinite(noise_last) && noise_last > noise_max)
+        ? (all[NOISE] > 0 ? all[NOISE] : 1) : 0;
+  }
 
   for (int c = 0; c < NCAUSE; c++)
     if (all[c]) stop(all, all[NCAUSE], xp);
@@ -332,6 +369,9 @@ void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
       if (!(vsq > vmaxsq)) continue;
       severity = vsq;
       value = std::sqrt(vsq);
+    } else if (cause == NOISE) {
+      severity = std::fabs(r / noise_rho0 - 1.0);    // the atom farthest from rho0
+      value = r;
     }
     if (severity > best) {
       best = severity;
@@ -368,8 +408,12 @@ void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
                          "(tolerance {:.6g})", value, xp, ypaddle, paddle_tol);
   } else if (cause == DENSITY) {
     detail = fmt::format("rho = {:.9g} outside [{:.9g}, {:.9g}]", value, rhomin, rhomax);
-  } else {
+  } else if (cause == SPEED) {
     detail = fmt::format("|v| = {:.9g} > vmax = {:.9g}", value, vmax);
+  } else {
+    detail = fmt::format("rho = {:.9g} is the farthest from rho0 = {:.9g}; rms(rho/rho0 - 1) = "
+                         "{:.6g} over the group > noise bound {:.6g}", value, noise_rho0,
+                         noise_last, noise_max);
   }
   error->all(FLERR, "{}: {} at t = {:.9g} {}, step {}: atom {} at ({:.9g}, {:.9g}) {}; "
              "offenders among {} atoms: {}", style, cause_name[cause], t, unit,
@@ -401,6 +445,8 @@ void FixSPHGuard::post_run()
   reduce_extremes(&vmax_all, &t_vmax_all, rho_all);
   std::string seen = fmt::format("max |v| = {:.6g} at t = {:.9g}", vmax_all, t_vmax_all);
   if (atom->rho_flag) seen += fmt::format(", rho in [{:.6g}, {:.6g}]", rho_all[0], rho_all[1]);
+  if (noise_flag)
+    seen += fmt::format(", rms(rho/rho0 - 1) peak {:.6g} at t = {:.9g}", noise_peak, t_noise_peak);
   if (comm->me == 0)
     utils::logmesg(lmp, "{}: {} checks every {} steps up to t = {:.9g}, step {}: no problem "
                    "found; {}\n", style, nchecks, every, last_check_time, update->ntimestep,
@@ -410,13 +456,17 @@ void FixSPHGuard::post_run()
 /* ----------------------------------------------------------------------
    f_ID[1] = checks done in this run, f_ID[2] = time of the last check,
    f_ID[3] = largest |v| seen at a check in this run, f_ID[4], f_ID[5] =
-   lowest, highest rho seen (3-5 need a collective: all ranks call this)
+   lowest, highest rho seen (3-5 need a collective: all ranks call this),
+   f_ID[6] = rms(rho/rho0 - 1) at the last check, f_ID[7] = its peak in this
+   run (0 without keyword noise)
 ------------------------------------------------------------------------- */
 
 double FixSPHGuard::compute_vector(int n)
 {
   if (n == 0) return static_cast<double>(nchecks);
   if (n == 1) return last_check_time;
+  if (n == 5) return noise_last;
+  if (n == 6) return noise_peak;
   double vmax_all, t_vmax_all, rho_all[2];
   reduce_extremes(&vmax_all, &t_vmax_all, rho_all);
   return (n == 2) ? vmax_all : rho_all[n - 3];

@@ -1,6 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    fix sph/guard: stop a run that goes wrong (NaN, lost atoms, particles
-   through the bed, seawall or paddle, density or speed out of bounds),
+   through the bed, seawall or paddle, density or speed out of bounds,
+   density noise of the whole group above a bound),
    naming the cause, the time and the first offending particle
 ------------------------------------------------------------------------- */
 
@@ -29,13 +30,14 @@ class FixSPHGuard : public Fix {
   double compute_vector(int) override;
 
   // causes, in the order in which they are reported when several occur at once
-  enum { NONFINITE, LOST, BED, WALL, PADDLE, DENSITY, SPEED, NCAUSE };
+  enum { NONFINITE, LOST, BED, WALL, PADDLE, DENSITY, SPEED, NOISE, NCAUSE };
 
  private:
   int every;                        // check every this many steps (and at output steps)
-  int rho_flag, vmax_flag, bed_flag, wall_flag, paddle_flag, lost_flag;
+  int rho_flag, vmax_flag, bed_flag, wall_flag, paddle_flag, lost_flag, noise_flag;
   double rhomin, rhomax;            // density bounds [mass/volume]
   double vmax, vmaxsq;              // speed bound [velocity]
+  double noise_rho0, noise_max;     // rms(rho/rho0 - 1) bound over the group [-]
   double xtoe, slope, bed_tol;      // bed y_b(x) = slope max(0, x - xtoe) [length, -, length]
   double xwall, ycrest, wall_tol;   // seawall face x and crest y [length]
   double ypaddle, paddle_tol;       // paddle top y [length]
@@ -45,6 +47,7 @@ class FixSPHGuard : public Fix {
   bigint ninitial;                  // group atoms at the start of the run
   double vsqmax, t_vmax;            // largest |v|^2 seen on this rank in this run, and when
   double rhomin_seen, rhomax_seen;  // density range seen on this rank in this run
+  double noise_last, noise_peak, t_noise_peak;  // rms(rho/rho0 - 1): last check, peak, when
   bigint nchecks;                   // checks done in this run
   double last_check_time;           // simulated time of the last check
 

@@ -25,8 +25,22 @@ def test_every_cell_is_a_valid_scene(parameter):
 
 def test_the_map_draws_stable_and_stopped_cells(tmp_path):
     nan = math.nan
-    cells = [E.Cell("cfl", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, "", 1.0),
-             E.Cell("cfl", 0.5, "speed", 0.05, nan, nan, nan, nan, nan, "|v| = 90", 1.0),
-             E.Cell("mach", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, "", 1.0)]
+    cells = [E.Cell("cfl", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, 0.004, 0.03, "", 1.0),
+             E.Cell("cfl", 0.2, "noise", 0.6, nan, nan, nan, nan, nan, nan, nan, "rms", 1.0),
+             E.Cell("cfl", 0.5, "speed", 0.05, nan, nan, nan, nan, nan, nan, nan, "|v| = 90", 1.0),
+             E.Cell("mach", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, 0.004, 0.03, "",
+                    1.0)]
     png = E.plot_envelope(cells, tmp_path / "map.png", 8.0)
     assert png.stat().st_size > 5000
+
+
+def test_noise_excess_removes_the_hydrostatic_part():
+    """A still tank's rms(rho/rho0 - 1) is its hydrostatic compression: excess 0."""
+    scene = E.cell_scene("cfl", 0.1)
+    from seawall.guards import hydrostatic_noise
+    from seawall.scene import derived
+
+    d = derived(scene)
+    assert hydrostatic_noise(scene) == pytest.approx(scene.fluid.g * d["y_swl"] / d["c0"] ** 2)
+    assert E.noise_excess(scene, hydrostatic_noise(scene)) == pytest.approx(0.0, abs=1e-15)
+    assert E.noise_excess(scene, hydrostatic_noise(scene) + 0.01) == pytest.approx(0.01 / d["mach"])

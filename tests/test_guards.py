@@ -58,6 +58,9 @@ def lammps_error(*commands: str, base: str = BASE) -> str:
     ("paddle pad 0.7 -0.1", "paddle tolerance tol = -0.1"),
     ("paddle pad", "keyword paddle needs 3 value(s): fix-ID ytop [length] tol [length]"),
     ("lost maybe", "maybe"),
+    ("noise 0 0.1", "noise rho0 = 0 must be > 0"),
+    ("noise 1000 -0.1", "noise bound = -0.1 must be > 0"),
+    ("noise 1000", "keyword noise needs 2 value(s): rho0 [mass/volume] bound [-]"),
     ("colour red", "unknown keyword colour"),
 ])
 def test_bad_arguments_name_the_argument(arguments, expected):
@@ -76,11 +79,43 @@ def test_paddle_fix_without_a_vector_is_refused():
     assert "paddle fix move has no global vector" in message
 
 
-def test_rho_needs_an_sph_atom_style():
+@pytest.mark.parametrize("keyword", ["rho 900 1100", "noise 1000 0.1"])
+def test_density_checks_need_an_sph_atom_style(keyword):
     base = BASE.replace("atom_style sph", "atom_style atomic").replace(
         "set group fluid sph/rho 1000", "")
-    message = lammps_error("fix g fluid sph/guard rho 900 1100", base=base)
-    assert "keyword rho needs an atom style with a density" in message
+    message = lammps_error(f"fix g fluid sph/guard {keyword}", base=base)
+    assert f"keyword {keyword.split()[0]} needs an atom style with a density" in message
+
+
+def test_noise_is_the_rms_density_deviation_of_the_whole_group():
+    """One atom at 1.3 rho0, two at rho0: rms(rho/rho0 - 1) = sqrt(0.09 / 3) = 0.1732; each
+    atom is inside the per-particle bounds, the group is not inside a noise bound of 0.15."""
+    rms = math.sqrt(0.09 / 3)
+    stop = guard_stop("set atom 2 sph/rho 1300",
+                      guard="fix g fluid sph/guard rho 500 1500 noise 1000 0.15")
+    assert (stop.cause, stop.atom, stop.step) == ("noise", 2, 0)
+    assert stop.detail == (f"rho = 1300 is the farthest from rho0 = 1000; rms(rho/rho0 - 1) = "
+                           f"{rms:.6g} over the group > noise bound 0.15"), stop.line
+    assert stop.offenders == {"noise": 1}  # one atom alone is beyond the bound
+    # under the bound: no stop; f_ID[6] the last rms, f_ID[7] the peak of the run
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(BASE)
+        for c in ("set atom 2 sph/rho 1300", "fix g fluid sph/guard noise 1000 0.2", "run 0"):
+            lmp.command(c)
+        assert lmp.extract_fix("g", 0, 1, 5) == pytest.approx(rms, rel=1e-12)
+        assert lmp.extract_fix("g", 0, 1, 6) == pytest.approx(rms, rel=1e-12)
+        lmp.command("set atom 2 sph/rho 1000")
+        lmp.command("run 0")  # a new run: the peak starts again
+        assert lmp.extract_fix("g", 0, 1, 5) == 0.0 and lmp.extract_fix("g", 0, 1, 6) == 0.0
+    finally:
+        lmp.close()
+
+
+def test_per_particle_causes_come_before_noise():
+    stop = guard_stop("set atom 2 sph/rho 1300",
+                      guard="fix g fluid sph/guard rho 900 1100 noise 1000 0.15")
+    assert stop.cause == "density" and stop.offenders == {"density": 1, "noise": 1}
 
 
 # --- what stops a run, and what the message says -----------------------------------------
@@ -209,7 +244,8 @@ def test_a_clean_run_counts_its_checks_and_says_so(tmp_path):
     try:
         lmp.commands_string(BASE)
         for c in (*PADDLE, "set atom 2 vx 1.5 sph/rho 1050",
-                  "fix g fluid sph/guard every 5 " + ALL_CHECKS.split("sph/guard ")[1],
+                  "fix g fluid sph/guard every 5 " + ALL_CHECKS.split("sph/guard ")[1]
+                  + " noise 1000 0.1",
                   "run 20"):
             lmp.command(c)
         assert lmp.extract_fix("g", 0, 1, 0) == 5.0  # at the start and at steps 5, 10, 15, 20
@@ -218,7 +254,8 @@ def test_a_clean_run_counts_its_checks_and_says_so(tmp_path):
     finally:
         lmp.close()
     assert ("sph/guard: 5 checks every 5 steps up to t = 0.2, step 20: no problem found; "
-            "max |v| = 1.5 at t = 0, rho in [1000, 1050]" in log.read_text())
+            "max |v| = 1.5 at t = 0, rho in [1000, 1050], rms(rho/rho0 - 1) peak "
+            f"{math.sqrt(0.05 ** 2 / 3):.6g} at t = 0" in log.read_text())
 
 
 MPI_INPUT = """
@@ -304,10 +341,30 @@ def test_a_run_past_the_cfl_limit_stops_with_the_guard(tmp_path):
     with pytest.raises(GuardError) as info:
         run_scene(scene, tmp_path, timeout=120)
     stop = info.value.stop
-    assert stop.cause in ("speed", "density", "nonfinite"), stop.line
+    assert stop.cause in ("speed", "density", "nonfinite", "noise"), stop.line
     assert 0.0 < stop.time < 1.0 and stop.step == round(stop.time / derived(scene)["dt"])
     assert str(info.value).startswith(f"{stop.line}\nLAMMPS exited with code 1")
     assert isinstance(info.value, LammpsError) and info.value.returncode != 0
+
+
+def test_a_run_just_past_the_stability_limit_is_stopped_for_noise(tmp_path):
+    """The envelope's CFL 0.2 cell (paper scene, dx 0.2 m) passes every per-particle bound (its
+    worst particle reaches 35 m/s < 0.5 c0 = 75 m/s and rho in [689, 1184] inside [500, 1500])
+    but fills the fluid with density noise: the noise bound stops it within its first second;
+    the CFL 0.1 cell runs that second cleanly, well below the bound."""
+    from seawall.envelope import cell_scene
+
+    bad = cell_scene("cfl", 0.2, t_end=1.0)
+    with pytest.raises(GuardError) as info:
+        run_scene(bad, tmp_path / "cfl0.2", timeout=300)
+    stop = info.value.stop
+    assert stop.cause == "noise" and 0.0 < stop.time < 1.0, stop.line
+    bound = guard_settings(bad)["guard_noise_rms"]
+    assert f"> noise bound {bound:.6g}" in stop.line
+    good = cell_scene("cfl", 0.1, t_end=1.0)
+    run_scene(good, tmp_path / "cfl0.1", timeout=300)
+    seen = re.search(r"rms\(rho/rho0 - 1\) peak (\S+) at t", (tmp_path / "cfl0.1" / "log.lammps").read_text())
+    assert seen and 0.0 < float(seen.group(1)) < 0.5 * guard_settings(good)["guard_noise_rms"]
 
 
 def test_cli_run_reports_the_guard_first(tmp_path, capsys):
@@ -319,7 +376,7 @@ def test_cli_run_reports_the_guard_first(tmp_path, capsys):
                  "--out", str(tmp_path / "run")]) == 3
     err = capsys.readouterr().err
     line = next(x for x in err.splitlines() if x.startswith("seawall: "))
-    assert re.match(r"seawall: sph/guard: (speed|density|nonfinite) at t = \S+ s, step \d+: "
+    assert re.match(r"seawall: sph/guard: (speed|density|nonfinite|noise) at t = \S+ s, step \d+: "
                     r"atom \d+ at \(", line), line
 
 

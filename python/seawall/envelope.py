@@ -3,9 +3,11 @@
 One-at-a-time sweeps around a coarse baseline of the paper scene (dx = 0.2 m, the first
 T_END s of the paddle law): paddle amplitude 0.5x..2x the paper's, omega 5..15 rad/s, three dx
 levels, CFL from 0.1 to beyond the limit, Mach 0.05..0.2. Each cell is a real run with the run
-guard (fix sph/guard) on: it is either stable, with its peak speed, density range and the
-atom count kept, or stopped, with the guard's cause and the simulated time. Output: a CSV and
-a PNG map.
+guard (fix sph/guard) on: it is either stable, with its peak speed, density range, the atom
+count kept (mass), the kinetic energy at the end over its peak and the density noise (peak
+rms of rho/rho0 - 1 over the fluid, also above the hydrostatic part in units of the design
+Mach number: what the guard's noise bound reads), or stopped, with the guard's cause and the
+simulated time. Output: a CSV and a PNG map.
 """
 
 from __future__ import annotations
@@ -17,11 +19,11 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from seawall.guards import GuardError, parse_guard
+from seawall.guards import GuardError, hydrostatic_noise, parse_guard
 from seawall.lammps import LammpsError, parse_thermo
 from seawall.pipeline import run_scene
 from seawall.runtime import repo_root
-from seawall.scene import Scene, load_scene
+from seawall.scene import Scene, derived, load_scene
 
 BASE_DX = 0.2     # m
 T_END = 8.0       # s: the paddle ramp reaches 55 % of its stroke
@@ -37,7 +39,8 @@ SWEEPS = {
 BASELINE = {"amplitude_factor": 1.0, "omega": 10.0, "dx": BASE_DX, "cfl": 0.1, "mach": 0.1}
 
 _SEEN = re.compile(r"sph/guard: .*no problem found; max \|v\| = ([0-9.eE+-]+) at t = "
-                   r"([0-9.eE+-]+), rho in \[([0-9.eE+-]+), ([0-9.eE+-]+)\]")
+                   r"([0-9.eE+-]+), rho in \[([0-9.eE+-]+), ([0-9.eE+-]+)\]"
+                   r"(?:, rms\(rho/rho0 - 1\) peak ([0-9.eE+-]+) at t = ([0-9.eE+-]+))?")
 
 
 @dataclass(frozen=True)
@@ -51,6 +54,8 @@ class Cell:
     rho_max: float           # kg/m^3
     atoms_kept: float        # final / initial atom count (stable cells)
     ke_end_over_max: float   # kinetic energy at the end / its maximum (stable cells)
+    noise_peak: float        # peak rms(rho/rho0 - 1) over the fluid (stable cells) [-]
+    noise_excess_mach: float  # (noise_peak - g y_swl / c0^2) / design Mach [-]
     detail: str
     wall_time: float         # s
 
@@ -74,22 +79,28 @@ def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END) 
         run_scene(scene, run_dir, np=1)
     except GuardError as err:
         s = err.stop
-        return Cell(parameter, value, s.cause, s.time, nan, nan, nan, nan, nan, s.detail,
-                    time.perf_counter() - start)
+        return Cell(parameter, value, s.cause, s.time, nan, nan, nan, nan, nan, nan, nan,
+                    s.detail, time.perf_counter() - start)
     except LammpsError as err:
         stop = parse_guard(err.log_tail)
         cause = stop.cause if stop else "error"
         return Cell(parameter, value, cause, stop.time if stop else nan, nan, nan, nan, nan, nan,
-                    str(err).splitlines()[0][:200], time.perf_counter() - start)
+                    nan, nan, str(err).splitlines()[0][:200], time.perf_counter() - start)
     log = (run_dir / "log.lammps").read_text()
     seen = _SEEN.search(log)
     thermo = parse_thermo(log)[-1]
     atoms = thermo["Atoms"]
     ke = thermo["KinEng"]
-    return Cell(parameter, value, "stable", float(thermo["Time"][-1]),
-                float(seen.group(1)) if seen else nan, float(seen.group(3)) if seen else nan,
-                float(seen.group(4)) if seen else nan, atoms[-1] / atoms[0],
-                ke[-1] / max(ke), "", time.perf_counter() - start)
+    num = (lambda k: float(seen.group(k)) if seen and seen.group(k) else nan)
+    return Cell(parameter, value, "stable", float(thermo["Time"][-1]), num(1), num(3), num(4),
+                atoms[-1] / atoms[0], ke[-1] / max(ke), num(5),
+                noise_excess(scene, num(5)), "", time.perf_counter() - start)
+
+
+def noise_excess(scene: Scene, rms: float) -> float:
+    """rms(rho/rho0 - 1) above the hydrostatic part (guards.hydrostatic_noise), in units of
+    the design Mach number v_max / c0: what the guard's noise bound compares."""
+    return (rms - hydrostatic_noise(scene)) / derived(scene)["mach"]
 
 
 def envelope(out_dir: Path | str = "runs/envelope", *, workers: int = 2,
@@ -126,7 +137,8 @@ def plot_envelope(cells: list[Cell], path: Path, t_end: float) -> Path:
         for k, c in enumerate(row):
             ok = c.status == "stable"
             ax.add_patch(plt.Rectangle((k, 0), 0.95, 1, color="#7fc97f" if ok else "#f0027f"))
-            text = (f"{c.value:g}\nstable, |v| {c.max_speed:.0f} m/s" if ok else
+            text = (f"{c.value:g}\nstable, |v| {c.max_speed:.0f} m/s\n"
+                    f"noise {c.noise_excess_mach:.2f} Ma" if ok else
                     f"{c.value:g}\n{c.status} at {c.time:.2f} s")
             ax.text(k + 0.47, 0.5, text, ha="center", va="center", fontsize=7)
         ax.set_xlim(0, max(len(r) for r in [row]) + 0.05)

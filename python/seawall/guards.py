@@ -27,6 +27,27 @@ change the density by ~v/c0 (water hammer), not by ~Mach^2 as a smooth flow does
   of a boundary, so dx/2 on the wrong side is through it.  The healthy run above had these
   checks on at every step of its 40 s and found no particle through.
 
+* density noise: rms(rho/rho0 - 1) over the whole fluid at most g y_swl / c0^2 (the
+  hydrostatic compression at the deepest point, y_swl the still-water level above the flat
+  bed) + 0.2 Mach.  Per-particle bounds loose enough for the spray cannot see a run past its
+  stability limit; the whole fluid's noise does.  Peak rms above the hydrostatic part, in
+  units of the design Mach number, at the snapshots (0.1-0.25 s apart) of the first 8 s of the
+  paper scene at dx 0.2 (CFL 0.1 unless said) and of the ci dam break (dx 0.02, 1.8 s):
+
+  ===========================================  ========  =======================
+  run                                          excess     verdict
+  ===========================================  ========  =======================
+  paper scene, A 0.5 / 1.0 m, omega 10 / 15    0.03-0.06  healthy
+  paper scene dx 0.1, 40 s (make demo)         0.04       healthy
+  paper scene, Mach 0.2                        0.03       healthy
+  dam break, lj and lj+adami                   < 0.01     healthy
+  paper scene, CFL 0.2                         0.45       past the limit (|v| 35 m/s)
+  paper scene, CFL 0.3                         0.40       past the limit (|v| 71 m/s)
+  paper scene, Mach 0.05 (c0 dt/h = 0.095)     0.33       grows from 0 over 3.5 s
+  ===========================================  ========  =======================
+
+  0.2 Mach leaves the healthy runs a 3.6x margin.
+
 seawall_small (design Mach 0.1, v_max 1.5 m/s) runs 3 s at CFL 0.1 with |v| <= 0.79 m/s and rho
 in [970, 1089]; at CFL 0.4 and above it blows up (speed > 7.5 m/s within 0.14 s).  At CFL 0.2
 and 0.3 it turns noisy (|v| to 4-5 m/s, rho to [659, 1274]) without passing the bounds in 1 s:
@@ -40,13 +61,14 @@ from dataclasses import dataclass
 
 from seawall.lammps import LammpsError
 
-CAUSES = ("nonfinite", "lost", "bed", "wall", "paddle", "density", "speed")
+CAUSES = ("nonfinite", "lost", "bed", "wall", "paddle", "density", "speed", "noise")
 """Guard causes in the order fix sph/guard reports them when several fire at once."""
 
 GUARD_K = 50.0        # density bound factor k [-]: rho0 (1 -+ k Mach^2)
 GUARD_MACH = 0.5      # speed bound / c0 [-]
 GUARD_TOL_DX = 0.5    # penetration tolerance / dx [-]
 GUARD_EVERY = 10      # steps between checks (fix sph/guard also checks every output step)
+GUARD_NOISE = 0.2     # density-noise bound above hydrostatic / design Mach [-]
 
 _LINE = re.compile(r"sph/guard: (?P<cause>\w+) at t = (?P<time>\S+) (?P<unit>\S+), "
                    r"step (?P<step>\d+): (?P<detail>.*?)(?: \([^()\s]+:\d+\))?\s*$")
@@ -139,6 +161,15 @@ def explain(err: LammpsError, *texts: str) -> LammpsError:
     return err
 
 
+def hydrostatic_noise(scene) -> float:
+    """g y_swl / c0^2 [-]: rho/rho0 - 1 at the deepest point of still water (Tait, to first
+    order), the part of the fluid's rms(rho/rho0 - 1) that is not noise."""
+    from seawall.scene import derived  # noqa: PLC0415 - scene imports nothing from here
+
+    d = derived(scene)
+    return scene.fluid.g * d["y_swl"] / d["c0"] ** 2
+
+
 def guard_settings(scene) -> dict:
     """The values wave.in gives fix sph/guard for `scene` (SI), as in resolved.vars."""
     from seawall.scene import derived  # noqa: PLC0415 - scene imports nothing from here
@@ -152,6 +183,7 @@ def guard_settings(scene) -> dict:
         "guard_rhomin": scene.fluid.rho0 * (1.0 - band if band < 1.0 else 0.0),
         "guard_rhomax": scene.fluid.rho0 * (1.0 + band),
         "guard_vmax": GUARD_MACH * d["c0"],
+        "guard_noise_rms": hydrostatic_noise(scene) + GUARD_NOISE * mach,
         "guard_tol": tol,
         "ycrest": d["y_crest"],
     }
