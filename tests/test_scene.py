@@ -6,11 +6,15 @@ import dataclasses
 import json
 import math
 
+import numpy as np
 import pytest
 
 from seawall import geometry, physics
 from seawall.scene import (LAMMPS_VAR_NAMES, Fluid, Scene, SceneError, derived, lammps_vars,
                            load_scene, scene_from_dict, with_overrides)
+from seawall.runtime import repo_root
+
+SCENES = repo_root() / "inputs" / "scenes"
 
 # ---------------------------------------------------------------------------------------------
 # the paper scene
@@ -72,7 +76,7 @@ def test_paper_lammps_vars(paper_scene):
     assert set(v) == set(
         "dx hfac rho0 c0 visc g xleft x0 L xtoe slope ds wall_h paddle_h ytop paddle A lambda "
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
-        "restart_every thermo_every fill adami vmax pairsph".split())
+        "restart_every thermo_every fill adami vmax pairsph gauge_every gauge_sel".split())
     d = derived(paper_scene)
     assert v["paddle"] == "1"
     assert float(v["dt"]) == d["dt"]  # exact: repr round-trips
@@ -345,3 +349,45 @@ def test_kernel_choice_is_checked_and_reaches_the_pair_style(paper_scene):
         "sph/taitwater/cubic"
     with pytest.raises(SceneError, match=r"resolution\.kernel"):
         paper_scene.replace({"resolution.kernel": "wendland"})
+
+
+def test_paddle_by_wave_height_and_period_uses_biesel_and_dispersion():
+    """flume_biesel gives the paddle as H = 0.077 m, T = 1.6 s: A = S/2 with the Biesel stroke
+    at the paddle's depth, omega = 2 pi / T; run.json and the -vars carry the resolved law."""
+    from seawall import waves
+    from seawall.scene import paddle_motion
+
+    s = load_scene(SCENES / "flume_biesel.toml")
+    A, omega = paddle_motion(s)
+    k = waves.wavenumber(1.6, 0.5)
+    assert omega == 2 * math.pi / 1.6
+    assert 2 * A * waves.piston_height_to_stroke(k, 0.5) == pytest.approx(0.077, rel=1e-12)
+    v = lammps_vars(s)
+    assert float(v["A"]) == A and float(v["omega"]) == omega
+    # the gauges sit at 1, 2 and 3 wavelengths from the paddle (to the 0.1 mm of the file)
+    L = waves.wavelength(1.6, 0.5)
+    assert np.allclose(np.array(s.output.gauges) - s.geometry.x0, [L, 2 * L, 3 * L], atol=1e-4)
+    assert v["gauge_sel"].count("abs(x-") == 3 and " " not in v["gauge_sel"]
+
+
+@pytest.mark.parametrize("changes, field, words", [
+    ({"paddle.amplitude": 0.05}, "paddle.amplitude", "must not be given with paddle.wave_height"),
+    ({"paddle.period": None}, "paddle.period", "required with paddle.wave_height"),
+    ({"paddle.wave_height": -0.1}, "paddle.wave_height", "must be > 0 m"),
+    ({"output.gauges": [20.0]}, "output.gauges", "between the paddle's excursion"),
+    ({"output.gauges": [6.0, 3.0]}, "output.gauges", "must increase"),
+    ({"output.gauge_rate": 1e6}, "output.gauge_rate", "at most one per step"),
+])
+def test_bad_wave_paddle_and_gauges_are_named(changes, field, words):
+    s = load_scene(SCENES / "flume_biesel.toml")
+    with pytest.raises(SceneError) as info:
+        s.replace(changes)
+    assert any(p.field == field and words in p.rule for p in info.value.problems), \
+        info.value.problems
+
+
+def test_paddle_law_needs_amplitude_and_omega_together(paper_scene):
+    with pytest.raises(SceneError) as info:
+        paper_scene.replace({"paddle.omega": None})
+    assert [p.field for p in info.value.problems] == ["paddle.omega"]
+    assert "required with paddle.amplitude" in info.value.problems[0].rule

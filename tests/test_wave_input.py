@@ -14,6 +14,7 @@ from seawall.scene import derived, lammps_vars, load_scene
 
 SCENES = Path(__file__).parents[1] / "inputs" / "scenes"
 HAND_DX = 0.1  # wave.in's default: the paper scene at a coarse dx
+TEXT_VARS = ("pairsph", "gauge_sel")  # the -var values that are not numbers
 
 
 def read_resolved(path: Path) -> dict[str, str]:
@@ -38,7 +39,7 @@ def test_wave_in_defaults_are_the_paper_scene_at_coarse_dx(two_runs):
     resolved = read_resolved(hand / "resolved.vars")
     expected = lammps_vars(scene)
     for name, value in expected.items():
-        if name == "pairsph":  # the one text variable
+        if name in TEXT_VARS:
             assert resolved[name] == value
             continue
         assert float(resolved[name]) == pytest.approx(float(value), rel=1e-12, abs=1e-15), name
@@ -49,7 +50,7 @@ def test_python_vars_reach_lammps_unchanged(two_runs):
     scene, _, piped = two_runs
     resolved = read_resolved(piped / "resolved.vars")
     for name, value in lammps_vars(scene).items():
-        if name == "pairsph":
+        if name in TEXT_VARS:
             assert resolved[name] == value
             continue
         assert float(resolved[name]) == pytest.approx(float(value), rel=1e-15, abs=0), name

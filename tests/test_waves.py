@@ -55,3 +55,18 @@ def test_goda_profile_shape():
     prof = waves.goda_profile(z, p, 5.0)
     np.testing.assert_allclose(prof, [0.0, 0.0, p.p1, 0.5 * (p.p1 + p.p2), p.p2, 0.0], rtol=1e-12)
     assert p.alpha3 == pytest.approx(1 / math.cosh(2 * math.pi * 5 / p.wavelength))  # h' = h
+
+
+def test_group_velocity_limits_and_definition():
+    """c_g = d omega / d k (numerically, along the dispersion relation); shallow: c_g -> sqrt(g h);
+    deep: c_g -> c / 2."""
+    from seawall.waves import group_velocity, wavenumber
+
+    T, h = 1.6, 0.5
+    dw = 1e-6
+    w = 2 * math.pi / T
+    k_plus, k_minus = wavenumber(2 * math.pi / (w + dw), h), wavenumber(2 * math.pi / (w - dw), h)
+    assert group_velocity(T, h) == pytest.approx(2 * dw / (k_plus - k_minus), rel=1e-6)
+    assert group_velocity(200.0, 0.5) == pytest.approx(math.sqrt(9.80665 * 0.5), rel=1e-3)
+    k = wavenumber(1.0, 50.0)
+    assert group_velocity(1.0, 50.0) == pytest.approx(0.5 * (2 * math.pi / 1.0) / k, rel=1e-9)

@@ -33,7 +33,7 @@ SWEEPS = {
     "amplitude_factor": [0.5, 1.0, 1.5, 2.0],
     "omega": [5.0, 10.0, 15.0],
     "dx": [0.2, 0.14, 0.1],
-    "cfl": [0.1, 0.2, 0.3, 0.5],
+    "cfl": [0.1, 0.15, 0.2, 0.3, 0.5],
     "mach": [0.05, 0.1, 0.2],
 }
 BASELINE = {"amplitude_factor": 1.0, "omega": 10.0, "dx": BASE_DX, "cfl": 0.1, "mach": 0.1}

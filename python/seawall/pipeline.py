@@ -23,7 +23,7 @@ from seawall.guards import explain, guard_settings
 from seawall.lammps import LammpsError, LammpsRun, run_lammps, tail
 from seawall.provenance import versions
 from seawall.runtime import repo_root
-from seawall.scene import Scene, derived, lammps_vars
+from seawall.scene import Scene, derived, lammps_vars, paddle_motion
 
 RUN_JSON = "run.json"
 
@@ -41,8 +41,9 @@ def run_metadata(scene: Scene) -> dict:
              t_end=scene.time.t_end, kernel=scene.resolution.kernel, dimension=2)
     d["guard"] = guard_settings(scene)  # fix sph/guard's bounds (wave.in's run guard block)
     p = scene.paddle
-    d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=p.amplitude,
-                                              lam=p.lam, omega=p.omega, t_start=p.t_start)
+    A, omega = paddle_motion(scene)  # as given, or from the target waves (Biesel)
+    d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=A,
+                                              lam=p.lam, omega=omega, t_start=p.t_start)
     return {"scene": scene.to_dict(), "derived": d, "lammps_vars": lammps_vars(scene),
             "versions": versions()}
 

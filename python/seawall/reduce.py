@@ -70,6 +70,7 @@ log = logging.getLogger(__name__)
 
 WALL_DUMP = "dump.wall.lammpstrj"
 SNAP_DUMP = "dump.snap.lammpstrj"
+GAUGE_DUMP = "dump.gauge.lammpstrj"
 PADDLE_DAT = "paddle.dat"
 RUN_JSON = "run.json"
 RESULTS_H5 = "results.h5"
@@ -1059,16 +1060,30 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
             snap_path, d["dt"], lambda reader: free_surface(reader, d["dx"], d["x_wall"], d["dt"]))
         warnings += surface.pop("warnings")
 
+    gauges = None
+    gauge_path = find_dump(run_dir, GAUGE_DUMP)
+    gauge_corrupt = None
+    gauge_x = meta.get("scene", {}).get("output", {}).get("gauges")
+    if gauge_path is not None and gauge_x:
+        from .gauges import gauge_elevation  # noqa: PLC0415 - gauges imports this module
+
+        gauges, gauge_corrupt = _good_frames(
+            gauge_path, d["dt"], lambda reader: gauge_elevation(
+                reader, gauge_x, h=d["h"], mass=d["mass"], y_swl=d["y_swl"], dt=d["dt"],
+                kernel=kernel, dx=d["dx"]))
+        warnings += gauges.pop("warnings")
+
     out = Path(output) if output is not None else run_dir / RESULTS_H5
     attrs = dict(wp.results.parameters)
     attrs["wall_dump"] = wall_path.name
     attrs["probe_offset"] = float(probe_offset)
     attrs["n_frames"] = int(wp.n_frames)
-    res.write_results(out, wall=wp.results, paddle=paddle, surface=surface,
+    res.write_results(out, wall=wp.results, paddle=paddle, surface=surface, gauges=gauges,
                       scene=meta.get("scene", {}), run_versions=meta.get("versions", {}),
                       attrs=attrs, warnings=warnings)
     for err, kept in ((corrupt, int(wp.n_frames)),
-                      (snap_corrupt, len(surface["time"]) if surface else 0)):
+                      (snap_corrupt, len(surface["time"]) if surface else 0),
+                      (gauge_corrupt, len(gauges["time"]) if gauges else 0)):
         if err is not None:
             saved = DumpCorruptError(err.filename, err.frame, f"{err.reason}; the {kept} frames "
                                      f"before it are reduced and saved in {out}",

@@ -7,8 +7,8 @@ reduction, plus ``run``: the versions run.json recorded), ``created`` (UTC, ISO 
 ``format`` / ``format_version``, ``warnings_json`` (e.g. a truncated dump) and the reduction
 parameters (kernel, h, support, alpha_cut, wet_threshold, x_wall, ...).
 
-Groups ``/paddle`` and ``/surface`` always exist; their attribute ``present`` is False (and
-their datasets empty) when the run had no paddle or no snapshot dump.
+Groups ``/paddle``, ``/surface`` and ``/gauges`` always exist; their attribute ``present`` is
+False (and their datasets empty) when the run had no paddle, no snapshot dump or no gauges.
 
 Conventions: pressures are NaN where ``/wall/valid`` is False (dry probe); force and moment
 integrate the wet probes only (dry probes count as p = 0) over the probe span, trapezoid rule.
@@ -67,9 +67,15 @@ LAYOUT = {
     "surface/x": ("m", "centres of the dx-wide bins x_wall - k dx", 1),
     "surface/eta": ("m", "free-surface height y: highest fluid particle in the bin + dx/2; "
                     "NaN in empty bins; shape [time, x]", 2),
+    "gauges/time": ("s", "time of the wave-gauge dump frames", 1),
+    "gauges/step": ("1", "LAMMPS time step of the wave-gauge dump frames", 1),
+    "gauges/x": ("m", "x of each wave gauge (scene output.gauges)", 1),
+    "gauges/eta": ("m", "free-surface elevation above the still-water level y_swl: highest y "
+                   "with kernel sum 1/2 on the gauge line (seawall.gauges); NaN dry; "
+                   "shape [time, gauge]", 2),
 }
 
-GROUPS = ("wall", "paddle", "surface")
+GROUPS = ("wall", "paddle", "surface", "gauges")
 ROOT_ATTRS = ("format", "format_version", "scene_json", "versions_json", "created",
               "warnings_json")
 
@@ -121,19 +127,20 @@ def _json(obj) -> str:
     return json.dumps(obj, default=default, sort_keys=True)
 
 
-def write_results(path, *, wall, paddle=None, surface=None, scene=None, run_versions=None,
-                  attrs=None, warnings=()) -> Path:
+def write_results(path, *, wall, paddle=None, surface=None, gauges=None, scene=None,
+                  run_versions=None, attrs=None, warnings=()) -> Path:
     """Write one run's results to `path` (overwritten) and return it.
 
     wall : mapping with every ``wall/*`` name of LAYOUT (e.g. ``WallPressure.results``).
     paddle : mapping with time, step, x_commanded, x_measured, v_measured, or None.
     surface : mapping with time, step, x, eta, or None.
+    gauges : mapping with time, step, x, eta (wave gauges), or None.
     scene : the resolved scene dict (run.json "scene"); run_versions: run.json "versions".
     attrs : extra scalar root attributes (reduction parameters); warnings: list of strings.
     """
     path = Path(path)
     groups = {g: _group_data(g, d) for g, d in (("wall", wall), ("paddle", paddle),
-                                                ("surface", surface))}
+                                                ("surface", surface), ("gauges", gauges))}
     if not groups["wall"][0]:
         raise ValueError("write_results: wall data is required")
     versions = library_versions()
@@ -283,6 +290,12 @@ def check_layout(path) -> list[str]:
                                 f"expected {(ns, nx)}")
             if f["surface/step"].shape != (ns,):
                 problems.append("/surface/step shape mismatch with /surface/time")
+            ng, nx = f["gauges/time"].shape[0], f["gauges/x"].shape[0]
+            if f["gauges/eta"].shape != (ng, nx):
+                problems.append(f"/gauges/eta shape {f['gauges/eta'].shape}, "
+                                f"expected {(ng, nx)}")
+            if f["gauges/step"].shape != (ng,):
+                problems.append("/gauges/step shape mismatch with /gauges/time")
     return problems
 
 

@@ -40,12 +40,12 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from . import geometry as _geo
-from . import physics
+from . import physics, waves
 
 __all__ = [
     "Geometry", "Fluid", "Resolution", "PaddleLaw", "Walls", "Time", "Output", "Run", "Scene",
     "Problem", "SceneError", "load_scene", "scene_from_dict", "with_overrides", "derived",
-    "lammps_vars", "LAMMPS_VAR_NAMES", "MACH_MAX", "TAIT_GAMMA",
+    "lammps_vars", "paddle_motion", "LAMMPS_VAR_NAMES", "MACH_MAX", "TAIT_GAMMA",
 ]
 
 TAIT_GAMMA = 7.0
@@ -163,21 +163,31 @@ class Resolution:
 class PaddleLaw:
     """The piston wavemaker, eq. (6): x_p = x0 + A [1 - exp(lambda tau)] sin(omega tau).
 
-    The rest position x0 is Geometry.x0; tau = t - t_start.
+    The rest position x0 is Geometry.x0; tau = t - t_start.  Give either the law itself
+    (amplitude and omega, the paper's form) or the regular waves it must make (wave_height and
+    period): then omega = 2 pi / T and A = S / 2, the stroke S from the Biesel transfer
+    function at the still-water depth at the paddle, k from the dispersion relation
+    (:func:`paddle_motion`); after the ramp the paddle is a plain sinusoid.
 
-    amplitude  A [m], > 0.
-    lam        ramp rate lambda [1/s], < 0: the amplitude grows as 1 - exp(lambda tau).
-    omega      angular frequency [rad/s], > 0.
-    t_start    time the paddle starts moving [s].
+    amplitude    A [m], > 0.
+    lam          ramp rate lambda [1/s], < 0: the amplitude grows as 1 - exp(lambda tau).
+    omega        angular frequency [rad/s], > 0.
+    wave_height  target height H [m] of the regular waves, > 0 (instead of amplitude).
+    period       their period T [s], > 0 (instead of omega).
+    t_start      time the paddle starts moving [s].
 
     Note: lam = 0 is rejected although fix wave/paddle accepts it: then 1 - exp(0 tau) = 0 for
     all tau and the paddle never moves (it is not "no ramp").  For an almost instant start use
     a large negative lambda; for a still paddle wall omit [paddle].
     """
 
-    amplitude: float = _num("m", "paddle stroke amplitude A")
+    amplitude: float | None = _num("m", "paddle stroke amplitude A", None, "float?")
     lam: float = _num("1/s", "ramp rate lambda (< 0)")
-    omega: float = _num("rad/s", "angular frequency")
+    omega: float | None = _num("rad/s", "angular frequency", None, "float?")
+    wave_height: float | None = _num("m", "target regular-wave height H (with period)", None,
+                                     "float?")
+    period: float | None = _num("s", "target regular-wave period T (with wave_height)", None,
+                                "float?")
     t_start: float = _num("s", "time the paddle starts", 0.0)
 
     def __post_init__(self):
@@ -240,6 +250,11 @@ class Output:
     probe_band         width [m] of the band of fluid in front of the wall written to the
                        near-wall dump; default 2h + dx (the kernel support of a probe on the
                        wall face); wider to evaluate probes set back from the wall.
+    gauges             x of free-surface wave gauges [m], increasing, between the paddle's
+                       excursion and the wall; default none.  The run dumps the fluid within
+                       2h + dx of each gauge at gauge_rate (dump.gauge.lammpstrj) and the
+                       reducer gives the elevation eta(t) there (seawall.gauges).
+    gauge_rate         gauge dump frequency [Hz].
     """
 
     probe_spacing: float = _num("m", "pressure probe spacing along the wall face")
@@ -252,6 +267,9 @@ class Output:
         "floats?")
     probe_band: float | None = _num("m", "near-wall dump band width (default 2h + dx)", None,
                                     "float?")
+    gauges: tuple[float, ...] | None = _num("m", "x of free-surface wave gauges (default none)",
+                                            None, "floats?")
+    gauge_rate: float = _num("Hz", "wave-gauge dump frequency", 50.0)
 
     def __post_init__(self):
         _coerce(self)
@@ -604,13 +622,27 @@ def _validate(s: Scene) -> list[Problem]:
     check("fluid.g", lambda: 0.0 < V("fluid.g") <= 100.0, "must be in (0, 100] m/s^2")
     check("resolution.h_over_dx", lambda: 1.0 <= V("resolution.h_over_dx") <= 3.0,
           "must be in [1, 3] (h/dx; kernel support 2h must hold enough neighbours)")
+    by_waves = has_paddle and (V("paddle.wave_height") is not None
+                               or V("paddle.period") is not None)
     if has_paddle:
-        check("paddle.amplitude", pos("paddle.amplitude"),
-              "must be > 0 m (no paddle: omit [paddle])")
+        # one form of the law: (amplitude, omega) or the waves (wave_height, period)
+        law, other = (("wave_height", "period"), ("amplitude", "omega")) if by_waves else (
+            ("amplitude", "omega"), ("wave_height", "period"))
+        for n in law:
+            if f"paddle.{n}" in val and V(f"paddle.{n}") is None:
+                add(f"paddle.{n}", None, f"required with paddle.{law[1 - law.index(n)]} "
+                    "(give amplitude and omega, or wave_height and period)")
+        for n in other:
+            if V(f"paddle.{n}") is not None:
+                add(f"paddle.{n}", V(f"paddle.{n}"), f"must not be given with paddle.{law[0]} "
+                    "(give amplitude and omega, or wave_height and period)")
+        unit = {"amplitude": "m (no paddle: omit [paddle])", "omega": "rad/s",
+                "wave_height": "m", "period": "s"}
+        for n in law:
+            check(f"paddle.{n}", pos(f"paddle.{n}"), f"must be > 0 {unit[n]}")
         check("paddle.lam", lambda: V("paddle.lam") < 0.0,
               "must be < 0 1/s: eq. (6)'s ramp 1 - exp(lambda t) must settle (> 0 grows without "
               "bound; = 0 is 0 forever, the paddle would never move)")
-        check("paddle.omega", pos("paddle.omega"), "must be > 0 rad/s")
         check("paddle.t_start", lambda: V("paddle.t_start") >= 0.0, "must be >= 0 s")
     check("walls.D", lambda: V("walls.D") is None or V("walls.D") > 0, "must be > 0 m^2/s^2")
     check("walls.p2", pos("walls.p2"), "must be > 0")
@@ -622,9 +654,21 @@ def _validate(s: Scene) -> list[Problem]:
     check("run.ranks", lambda: V("run.ranks") >= 1, "must be >= 1")
 
     # ---- cross-field rules ---------------------------------------------------------------
-    A_dep = ("paddle.amplitude",) if has_paddle else ()
-    A = (lambda: V("paddle.amplitude")) if has_paddle else (lambda: 0.0)
     xw = lambda: V("geometry.x0") + V("geometry.L")  # noqa: E731
+
+    def A() -> float:  # the paddle amplitude, also when the scene gives the waves instead
+        if not has_paddle:
+            return 0.0
+        if not by_waves:
+            return V("paddle.amplitude")
+        y_swl = V("geometry.slope") * max(0.0, xw() - V("geometry.x_toe")) + V("geometry.ds")
+        depth = y_swl - V("geometry.slope") * max(0.0, V("geometry.x0") - V("geometry.x_toe"))
+        return 0.5 * waves.piston_stroke(V("paddle.wave_height"), V("paddle.period"), depth,
+                                         V("fluid.g"))
+
+    A_dep = () if not has_paddle else ("paddle.amplitude",) if not by_waves else (
+        "paddle.wave_height", "paddle.period", "geometry.slope", "geometry.x_toe",
+        "geometry.ds", "geometry.L", "fluid.g")
     check("geometry.x_left", lambda: V("geometry.x_left") < V("geometry.x0") - A(),
           "must be < geometry.x0 - paddle.amplitude = "
           f"{_fmt(lambda: V('geometry.x0') - A())} m (the paddle and its excursion x0 +- A "
@@ -632,7 +676,7 @@ def _validate(s: Scene) -> list[Problem]:
     if has_paddle:
         check("geometry.L", lambda: V("geometry.L") > A(),
               f"must be > paddle.amplitude = {_fmt(A)} m (the seawall at x0 + L must lie "
-              "beyond the paddle's excursion x0 + A)", "paddle.amplitude")
+              "beyond the paddle's excursion x0 + A)", *A_dep)
     check("geometry.x_toe",
           lambda: V("geometry.x_left") <= V("geometry.x_toe") <= xw(),
           f"must be in [geometry.x_left, x_wall = x0 + L] = [{_fmt(lambda: V('geometry.x_left'))}"
@@ -654,6 +698,13 @@ def _validate(s: Scene) -> list[Problem]:
           or V("output.probe_band") >= 2.0 * V("resolution.h_over_dx") * V("resolution.dx"),
           "must be >= the kernel support 2h = 2 h_over_dx dx (a probe on the wall sums over it)",
           "resolution.h_over_dx", "resolution.dx")
+    check("output.gauges",
+          lambda: V("output.gauges") is None or (
+              all(V("geometry.x0") + A() < x < xw() for x in V("output.gauges"))
+              and all(a < b for a, b in zip(V("output.gauges"), V("output.gauges")[1:]))),
+          f"must increase and lie between the paddle's excursion x0 + A = "
+          f"{_fmt(lambda: V('geometry.x0') + A())} m and the wall x0 + L = {_fmt(xw)} m",
+          "geometry.x0", "geometry.L", *A_dep)
     check("geometry.ds", lambda: V("geometry.ds") < V("geometry.wall_height"),
           f"must be < geometry.wall_height = {_fmt(lambda: V('geometry.wall_height'))} m "
           "(still water below the seawall crest)", "geometry.wall_height")
@@ -699,6 +750,11 @@ def _validate(s: Scene) -> list[Problem]:
         V("fluid.c0") if V("fluid.c0") is not None
         else physics.sound_speed(V("fluid.v_max"), V("fluid.mach")),
         V("fluid.v_max"), V("time.cfl"))
+    check("output.gauge_rate",
+          lambda: 1.0 / V("time.t_end") <= V("output.gauge_rate") <= 1.0 / dt(),
+          f"must be in [1/t_end, 1/dt] = [{_fmt(lambda: 1.0 / V('time.t_end'))}, "
+          f"{_fmt(lambda: 1.0 / dt())}] Hz (at least one sample per run, at most one per step)",
+          "time.t_end", *dt_deps)
     check("output.probe_rate",
           lambda: 1.0 / V("time.t_end") <= V("output.probe_rate") <= 1.0 / dt(),
           f"must be in [1/t_end, 1/dt] = [{_fmt(lambda: 1.0 / V('time.t_end'))}, "
@@ -728,6 +784,20 @@ def _steps(interval: float, dt: float) -> int:
     return 0 if interval <= 0.0 else max(1, round(interval / dt))
 
 
+def paddle_motion(scene: Scene) -> tuple[float, float]:
+    """(A [m], omega [rad/s]) of eq. (6) for the scene's paddle: as given, or from the target
+    waves: omega = 2 pi / T, A = S / 2 with the Biesel stroke S at the still-water depth at
+    the paddle (waves.piston_stroke).  (0, 0) without a paddle."""
+    p = scene.paddle
+    if p is None:
+        return 0.0, 0.0
+    if p.wave_height is None:
+        return float(p.amplitude), float(p.omega)
+    depth = float(_geo.still_water_depth(scene, scene.geometry.x0))
+    stroke = waves.piston_stroke(p.wave_height, p.period, depth, scene.fluid.g)
+    return 0.5 * stroke, 2.0 * math.pi / p.period
+
+
 def derived(scene: Scene) -> dict[str, float | int]:
     """Resolved numbers of a scene, plain floats/ints in SI.
 
@@ -739,7 +809,9 @@ def derived(scene: Scene) -> dict[str, float | int]:
     D [m^2/s^2] wall strength (override or 5 g depth_paddle);  r0 [m];  b_spacing [m]
     boundary spacing;  probe_every, snapshot_every, restart_every, thermo_every [steps]
     (0 = off);  n_steps = ceil(t_end/dt) (a 1e-9 relative tolerance keeps exact multiples
-    from gaining a step);  probe_band [m] x-width of the near-wall dump band = cutoff + dx.
+    from gaining a step);  probe_band [m] x-width of the near-wall dump band = cutoff + dx;
+    gauge_every [steps] gauge dump interval (0 = no gauges);  gauge_halfwidth [m] half-width
+    of the dumped band around each gauge = 2h + dx (a kernel sum on the gauge line needs it).
     """
     g, f, r, w, t, o = (scene.geometry, scene.fluid, scene.resolution, scene.walls,
                         scene.time, scene.output)
@@ -774,6 +846,8 @@ def derived(scene: Scene) -> dict[str, float | int]:
         "thermo_every": _steps(o.thermo_interval, dt),
         "n_steps": math.ceil(t.t_end / dt * (1.0 - 1e-9)),
         "probe_band": o.probe_band if o.probe_band is not None else 2.0 * h + r.dx,
+        "gauge_every": max(1, round(1.0 / (o.gauge_rate * dt))) if o.gauges else 0,
+        "gauge_halfwidth": 2.0 * h + r.dx,
     }
 
 
@@ -781,7 +855,7 @@ LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
-    "thermo_every", "fill", "adami", "vmax", "pairsph",
+    "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "gauge_sel",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -809,8 +883,8 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "c0": d["c0"], "visc": f.alpha, "g": f.g, "xleft": g.x_left, "x0": g.x0, "L": g.L,
         "xtoe": g.x_toe, "slope": g.slope, "ds": g.ds, "wall_h": g.wall_height,
         "paddle_h": g.paddle_height, "ytop": d["y_top"], "paddle": 1 if p is not None else 0,
-        "A": p.amplitude if p else 0.0, "lambda": p.lam if p else 0.0,
-        "omega": p.omega if p else 0.0, "tstart": p.t_start if p else 0.0,
+        "A": paddle_motion(scene)[0], "lambda": p.lam if p else 0.0,
+        "omega": paddle_motion(scene)[1], "tstart": p.t_start if p else 0.0,
         "D": d["D"], "p1": scene.walls.p1, "p2": scene.walls.p2, "r0": d["r0"],
         "bspace": d["b_spacing"], "tend": scene.time.t_end, "dt": d["dt"],
         "probe_every": d["probe_every"], "probe_band": d["probe_band"],
@@ -820,6 +894,10 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "adami": 1 if scene.walls.treatment == "lj+adami" else 0,
         "vmax": f.v_max,  # design speed: with c0 the Mach number of the run guard's bounds
         "pairsph": {"lucy": "sph/taitwater", "cubic": "sph/taitwater/cubic"}[r.kernel],
+        "gauge_every": d["gauge_every"],
+        # atom-style condition of the gauge bands, one word (wave.in's gauge dump group)
+        "gauge_sel": "||".join(f"abs(x-{x!r})<{d['gauge_halfwidth']!r}"
+                               for x in (scene.output.gauges or ())) or "none",
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: v if isinstance(v, str) else _lmp(v) for k, v in out.items()}

@@ -4,6 +4,7 @@ Cases (each a scene file that models only what it needs):
   hydrostatic   tank at rest, wall pressure vs rho0 g (H - z), kinetic energy decay
   front         dam break, surge front x/a vs T = t sqrt(2g/a) against Martin & Moyce (1952)
   p1            dam break (Zhou 1999 / Buchner 2002), wall pressure P1 against Buchner
+  flume         piston wavemaker: wave height at 1, 2, 3 wavelengths vs the Biesel target
   goda          our Goda (2000) implementation against published check values
 
 Every wall-pressure metric is reported for several estimators: the paper's eq. (8) with
@@ -26,18 +27,21 @@ from pathlib import Path
 
 import numpy as np
 
+from seawall.gauges import wave_heights
 from seawall.lammps import parse_thermo
 from seawall.pipeline import run_scene
 from seawall.reduce import reduce_run
 from seawall.results import read_results
 from seawall.runtime import repo_root
-from seawall.scene import Scene, derived, load_scene
+from seawall.scene import Scene, derived, load_scene, paddle_motion
 from seawall import geometry, waves
 
 # particle spacing [m] per case and size; "full" gives the documented numbers
 SIZES = {
-    "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8)},
-    "full": {"hydrostatic": (0.01, 10.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8)},
+    "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8),
+           "flume": (1.0 / 30.0, 15.0)},
+    "full": {"hydrostatic": (0.01, 10.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
+             "flume": (0.025, 15.0)},
 }
 # (dx [m], t_end [s]); averaging window of the hydrostatic case: the last AVERAGE_LAST s
 AVERAGE_LAST = {"ci": 1.0, "full": 2.0}
@@ -359,6 +363,74 @@ def _p1_one(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str)
 
 
 # ------------------------------------------------------------------------------------------
+# piston wavemaker flume
+# ------------------------------------------------------------------------------------------
+
+RAMP_FRACTION = 0.95  # a gauge's window opens when the paddle has reached 95 % of its stroke
+
+
+def gauge_windows(scene: Scene) -> list[tuple[float, float]]:
+    """(t_from, t_to) [s] of the steady incident waves at each gauge: from the moment the part
+    of the wave train made after the paddle's ramp (1 - exp(lambda t) >= 95 %) arrives at the
+    group velocity, to one period before the train reflected by the far wall does."""
+    p, g = scene.paddle, scene.geometry
+    depth = float(geometry.still_water_depth(scene, g.x0))
+    cg = waves.group_velocity(p.period, depth, scene.fluid.g)
+    ramp = p.t_start + math.log(1.0 / (1.0 - RAMP_FRACTION)) / -p.lam
+    return [(ramp + (x - g.x0) / cg,
+             min(scene.time.t_end, (2.0 * g.L - (x - g.x0)) / cg - p.period))
+            for x in scene.output.gauges]
+
+
+def flume(size: str, out_dir: Path) -> CaseReport:
+    scene = case_scene("flume", "flume_biesel", size)
+    p, g = scene.paddle, scene.geometry
+    run_dir, wall = _run(scene, out_dir / "flume")
+    res = read_results(reduce_run(run_dir))
+    t, eta = np.asarray(res["gauges/time"]), np.asarray(res["gauges/eta"])
+    depth = float(geometry.still_water_depth(scene, g.x0))
+    L = waves.wavelength(p.period, depth, scene.fluid.g)
+    rep = CaseReport("flume", "Piston wavemaker flume: wave height at 1-3 wavelengths vs the "
+                     "Biesel target", "flume_biesel.toml", scene.resolution.dx,
+                     geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(scene.output.gauges), 1, figsize=(7, 6), sharex=True)
+    for k, (x, (t0, t1)) in enumerate(zip(scene.output.gauges, gauge_windows(scene))):
+        n_l = (x - g.x0) / L
+        heights = wave_heights(t, eta[:, k], t0, t1) if t1 > t0 else np.zeros(0)
+        waves_in = len(heights)
+        mean_h = float(np.mean(heights)) if waves_in else float("nan")
+        err = mean_h / p.wave_height - 1.0
+        target = "within 5 %" if n_l > 1.5 else ""
+        rep.metrics.append(Metric(f"H at {n_l:.2f} L (x = {x:g} m) / H_target - 1, mean of "
+                                  f"{waves_in} waves in t = [{t0:.1f}, {t1:.1f}] s",
+                                  100 * err, "%", target,
+                                  abs(err) <= 0.05 if target and waves_in else None))
+        ax = axes[k]
+        ax.plot(t, eta[:, k], lw=0.8, label=f"SPH, x = {x:g} m ({n_l:.0f} L)")
+        ax.axvspan(t0, t1, color="0.9", label="window (incident waves)")
+        for s in (+1, -1):
+            ax.axhline(s * p.wave_height / 2, color="k", ls=":", lw=0.8)
+        ax.set_ylabel("eta [m]")
+        ax.legend(fontsize=7, loc="upper left")
+    axes[-1].set_xlabel("t [s]")
+    axes[0].set_title(f"Wave gauges, target H = {p.wave_height:g} m (dotted: +-H/2), "
+                      f"T = {p.period:g} s, h = {depth:g} m, dx = {scene.resolution.dx:.3g} m",
+                      fontsize=8)
+    fig.tight_layout()
+    rep.figures.append(out_dir / "flume_gauges.png")
+    fig.savefig(rep.figures[-1], dpi=110)
+    plt.close(fig)
+    rep.metrics.append(Metric("h / dx", depth / scene.resolution.dx, "-"))
+    rep.metrics.append(Metric("H / dx", p.wave_height / scene.resolution.dx, "-"))
+    rep.notes.append(f"H/L = {p.wave_height / L:.4f}, kh = {2 * math.pi / L * depth:.3f}, "
+                     f"paddle stroke S = {2 * paddle_motion(scene)[0]:.4f} m (Biesel), "
+                     f"alpha = {scene.fluid.alpha:g}")
+    return rep
+
+
+# ------------------------------------------------------------------------------------------
 # Goda (2000): the implementation against published check values
 # ------------------------------------------------------------------------------------------
 
@@ -386,7 +458,8 @@ def goda_reference() -> CaseReport:
 # the report
 # ------------------------------------------------------------------------------------------
 
-CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1}
+CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1,
+         "flume": flume}
 
 
 def write_report(reports: list[CaseReport], path: Path, size: str) -> Path:

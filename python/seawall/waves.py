@@ -31,6 +31,14 @@ def wavelength(period: float, depth: float, g: float = STANDARD_GRAVITY) -> floa
     return 2.0 * math.pi / wavenumber(period, depth, g)
 
 
+def group_velocity(period: float, depth: float, g: float = STANDARD_GRAVITY) -> float:
+    """c_g = n c [m/s], n = (1 + 2kh / sinh 2kh) / 2, c = omega / k: the speed of a wave train's
+    front (and of its energy)."""
+    k = wavenumber(period, depth, g)
+    kh2 = 2.0 * k * depth
+    return 0.5 * (1.0 + kh2 / math.sinh(kh2)) * (2.0 * math.pi / period) / k
+
+
 def piston_height_to_stroke(k: float, depth: float) -> float:
     """Biesel transfer function of a piston wavemaker: H / S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh),
     S the full stroke (twice the piston amplitude)."""
