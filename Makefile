@@ -15,7 +15,7 @@ export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 export OMP_NUM_THREADS ?= 1
 export MPLBACKEND := Agg
 
-.PHONY: setup plugin test demo plugin-demo bench clean
+.PHONY: setup plugin test demo plugin-demo bench clean foam-setup
 
 setup: $(STAMP) $(PLUGIN)
 
@@ -32,8 +32,21 @@ $(PLUGIN): $(STAMP) $(wildcard lammps_plugins/*.cpp lammps_plugins/*.h) lammps_p
 
 plugin: $(PLUGIN)
 
-test: setup
+test: setup foam-setup
 	$(PY) -m pytest
+
+# OpenFOAM v1912 (optional: `seawall foam` and its tests, which skip without it): installed
+# from Debian when missing and we are root, else skipped with a message
+foam-setup:
+	@if command -v interFoam >/dev/null 2>&1 && [ -f /usr/share/openfoam/etc/bashrc ]; then \
+	  echo "foam-setup: OpenFOAM present"; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y openfoam || \
+	    { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y openfoam; } || \
+	  echo "foam-setup: installing openfoam failed: the seawall foam tests will skip"; \
+	else \
+	  echo "foam-setup: OpenFOAM missing and not root: skipped (the seawall foam tests will skip)"; \
+	fi
 
 # small 2D tank: SPH fluid, LJ walls, paddle (the plugin on its own)
 plugin-demo: setup

@@ -6,6 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from seawall.foam.case import FoamError, FoamMissing
 from seawall.lammps import LammpsError
 from seawall.resume import ResumeError
 from seawall.scene import SceneError, load_scene
@@ -118,6 +119,41 @@ def cmd_bench(args) -> int:
     return 0
 
 
+def cmd_foam(args) -> int:
+    from seawall.foam import run_foam
+
+    if args.report:
+        from seawall.foam.report import write_report
+
+        if args.scene:
+            print("seawall foam --report: no SCENE (the report runs its own scenes)",
+                  file=sys.stderr)
+            return 2
+        from seawall.foam import foam_env
+
+        foam_env()  # fail early (exit 7) without OpenFOAM
+        path = write_report(args.out or "results/foam", size=args.size,
+                            np_=args.np or 2,
+                            log=lambda msg: print(f"seawall foam: {msg}", file=sys.stderr))
+        print(f"report: {path}")
+        return 0
+    if not args.scene:
+        print("seawall foam: give a scene file, or --report", file=sys.stderr)
+        return 2
+    scene = load_scene(args.scene)
+    changes = {k: v for k, v in (("resolution.dx", args.dx), ("time.t_end", args.t_end))
+               if v is not None}
+    scene = scene.replace(changes) if changes else scene
+    run_dir = Path(args.out) if args.out else Path("runs") / "foam" / f"vof_{scene.name}"
+    print(f"seawall foam: {scene.name} -> {run_dir} (interFoam, cell {scene.resolution.dx:g} "
+          f"m, {args.np or 1} rank(s))", file=sys.stderr)
+    run = run_foam(scene, run_dir, np=args.np or 1)
+    print(f"interFoam finished in {run.wall_time:.1f} s ({run.mesh.n_cells} cells): {run_dir}",
+          file=sys.stderr)
+    print(f"wall pressures: {run.results}")
+    return 0
+
+
 def cmd_reduce(args) -> int:
     from seawall.reduce import DumpCorruptError, reduce_run
 
@@ -184,6 +220,21 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--workers", type=int, default=2, help="runs at once (1 rank each)")
     bench.set_defaults(func=cmd_bench)
 
+    foam = sub.add_parser("foam", help="the scene in OpenFOAM interFoam (VOF) -> results.h5 in "
+                          "the SPH layout; --report: the SPH-vs-VOF cross-check report")
+    foam.add_argument("scene", nargs="?", help="scene file (TOML); not with --report")
+    foam.add_argument("--report", action="store_true",
+                      help="run what is missing under runs/foam/ and write results/foam/report.md")
+    foam.add_argument("--np", type=int, help="interFoam MPI ranks (default 1: on a shared "
+                      "machine Open MPI busy-waits); --report: LAMMPS ranks (default 2)")
+    foam.add_argument("--dx", type=float, help="cell size [m] (overrides resolution.dx)")
+    foam.add_argument("--t-end", type=float, help="simulated time [s]")
+    foam.add_argument("--out", help="case directory (default runs/foam/vof_<scene name>); "
+                      "--report: the report directory (default results/foam)")
+    foam.add_argument("--size", choices=("ci", "full"), default="full",
+                      help="--report: resolution of the referee dam breaks (as seawall validate)")
+    foam.set_defaults(func=cmd_foam)
+
     red = sub.add_parser("reduce", help="dumps of a run directory -> results.h5 (wall pressures)")
     red.add_argument("run_dir")
     red.set_defaults(func=cmd_reduce)
@@ -196,10 +247,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    # exit codes (README): 2 invalid scene, 3 LAMMPS failure or guard stop, 4 missing file,
-    # 5 nothing to resume (6, a damaged dump, comes from cmd_reduce)
-    failures = ((SceneError, 2, "invalid scene:\n"), (LammpsError, 3, ""),
-                (FileNotFoundError, 4, ""), (ResumeError, 5, ""))
+    # exit codes (README): 2 invalid scene, 3 LAMMPS failure or guard stop (or an OpenFOAM
+    # failure), 4 missing file, 5 nothing to resume (6, a damaged dump, comes from cmd_reduce),
+    # 7 OpenFOAM not installed
+    failures = ((SceneError, 2, "invalid scene:\n"), (LammpsError, 3, ""), (FoamError, 3, ""),
+                (FileNotFoundError, 4, ""), (ResumeError, 5, ""), (FoamMissing, 7, ""))
     try:
         return args.func(args)
     except tuple(kind for kind, _, _ in failures) as err:
