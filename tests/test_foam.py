@@ -244,10 +244,10 @@ def test_compare_measures_known_offsets(tmp_path):
     assert m["RMS eta SPH - VOF at x = 21.50 m (wall)"] == pytest.approx(0.02, abs=1e-9)
     assert m["RMS eta SPH - VOF at x = 11.60 m (mid-flume)"] == pytest.approx(0.02, abs=1e-9)
     wet = geometry.hydrostatic_pressure(s, geometry.probe_heights(s)) > 0
-    rms_p = math.sqrt(wet.mean())  # 1 kPa on the wet probes, 0 on the dry ones
-    for t in (10, 20, 30, 40):
-        assert m[f"RMS p SPH (Shepard) - VOF, t = {t} s"] == pytest.approx(rms_p)
-        assert m[f"RMS p SPH (eq. 8) - VOF, mean over t = {t} -+ 0.5 s"] == pytest.approx(rms_p)
+    for t in (10, 20, 30, 40):  # 1 kPa on the probes wet in both
+        assert m[f"RMS p SPH (Shepard) - VOF, t = {t} s"] == pytest.approx(1.0)
+        assert m[f"RMS p SPH (eq. 8) - VOF, mean over t = {t} -+ 0.5 s"] == pytest.approx(1.0)
+    assert f"profile at 20 s: {wet.sum()} probes wet in both codes" in " ".join(c.notes)
     span = np.ptp(geometry.probe_heights(s)[wet])
     assert m["peak wall force, VOF"] - m["peak wall force, SPH Shepard"] == pytest.approx(
         span, rel=0.05)  # 1 kPa over the wet span
@@ -264,7 +264,7 @@ def test_wall_time_parsers(tmp_path):
                                             "s\n\nTime = 0.2\n\nExecutionTime = 2.5 s  "
                                             "ClockTime = 4 s\n")
     (tmp_path / "foam.json").write_text('{"mesh": {"n_cells": 10}, "np": 1, '
-                                        '"load_average": [1, 2, 3]}')
+                                        '"load_average_start": [1, 2, 3]}')
     v = fr.vof_wall_time(tmp_path)
     assert v["steps"] == 2 and v["execution_time_s"] == 2.5 and v["clock_time_s"] == 4.0
 

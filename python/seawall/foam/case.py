@@ -19,7 +19,7 @@ The case is built from the Scene object (``build_case``):
   uniformFixedValue as a table (linear interpolation, 200 points per period).  Without a
   paddle it is a slip wall.
 - laminar, water rho0 and air (inputs/foam/constant/transportProperties), MULES, adjustable
-  time step (maxCo = maxAlphaCo = 0.5, maxDeltaT: max_time_step).
+  time step (maxCo = maxAlphaCo = 1, maxDeltaT: max_time_step).
 - output: p and alpha.water on the seawall patch's faces (patchProbes, every time step;
   interpolated linearly to geometry.probe_heights, the SPH probes), the volume flux through the paddle patch (the applied inflow), the
   fields at every output.snapshot_interval, and for a water column (geometry.fill_length)
@@ -62,7 +62,8 @@ INSTALL_HINT = ("OpenFOAM v1912 (interFoam) is an optional dependency of `seawal
                 "`. /usr/share/openfoam/etc/bashrc` (set SEAWALL_FOAM_BASHRC for another "
                 "install)")
 TOOLS = ("blockMesh", "setFields", "interFoam", "postProcess")
-MAX_CO = 0.5          # Courant number limit of the adjustable time step (flow and interface)
+MAX_CO = 1.0          # Courant limit of the adjustable time step (flow and interface), the
+                      # damBreak tutorial's; 0.5 doubled the paper scene's cost (jets of 15 m/s)
 TOP_EXPANSION = 4.0   # cell-height growth from the crest to the domain top (air)
 TABLE_POINTS_PER_PERIOD = 200
 THICKNESS = 1.0       # m, the one cell of the 2D mesh in z (results are per metre anyway)
@@ -483,7 +484,7 @@ def run_foam(scene: Scene, out: Path | str, *, np: int = 1, cell: float | None =
                     "postProcessing", "constant", "system") or sub.name.startswith("processor")):
                 shutil.rmtree(sub)
     out.mkdir(parents=True, exist_ok=True)
-    start = time.perf_counter()
+    start, load_start = time.perf_counter(), list(os.getloadavg())
     mesh = build_case(scene, out, cell=cell, np_=np)
     times = {"blockMesh": _run_tool(["blockMesh"], out, env, "blockMesh")}
     shutil.copyfile(out / "0/alpha.water.orig", out / "0/alpha.water")
@@ -504,7 +505,7 @@ def run_foam(scene: Scene, out: Path | str, *, np: int = 1, cell: float | None =
                      "y_top": mesh.y_top},
             "np": np, "max_co": MAX_CO, "wall_times_s": times,
             "versions": {"openfoam": env.get("WM_PROJECT_VERSION", "")},
-            "load_average": list(os.getloadavg())}
+            "load_average_start": load_start, "load_average_end": list(os.getloadavg())}
     (out / FOAM_JSON).write_text(json.dumps(meta, indent=2, default=_jsonable) + "\n")
     results = reduce_case(out, scene)
     total = time.perf_counter() - start

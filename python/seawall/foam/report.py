@@ -104,10 +104,18 @@ def vof_wall_time(run_dir: Path) -> dict:
     meta = json.loads((run_dir / fc.FOAM_JSON).read_text())
     out = {"steps": len(re.findall(r"^Time = ", text, re.M)),
            "cells": meta["mesh"]["n_cells"], "ranks": meta["np"],
-           "load_average_at_start": meta.get("load_average")}
+           "load_average_start": meta.get("load_average_start"),
+           "load_average_end": meta.get("load_average_end")}
     if times:
         out.update(execution_time_s=float(times[-1][0]), clock_time_s=float(times[-1][1]))
     return out
+
+
+def cpu_seconds(sph: dict, vof: dict) -> tuple[float, float]:
+    """Core-seconds of both codes: LAMMPS loop time x ranks x CPU use; interFoam's execution
+    (CPU) time x ranks."""
+    cpu_s = sph["loop_time_s"] * sph["ranks"] * (sph.get("cpu_use_percent") or 100.0) / 100.0
+    return cpu_s, vof.get("execution_time_s", float("nan")) * vof["ranks"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -223,17 +231,25 @@ def _rms(d) -> float:
 
 
 def _profile(res: RunResults, t: float, key: str = "wall/pressure_shepard", window: float = 0.0):
-    """Wall pressure profile [Pa] at the sample nearest t (window 0) or the mean over
-    t -+ window/2; dry probes count as p = 0 (the force convention)."""
+    """(time, wall pressure profile [Pa]) at the sample nearest t (window 0), or the mean over
+    t -+ window/2 with dry samples as p = 0 (the force convention); NaN where the probe is
+    dry at that sample / in the whole window."""
     times = np.asarray(res["wall/time"])
-    p = np.nan_to_num(np.asarray(res[key]), nan=0.0)
+    p = np.asarray(res[key])
     if window <= 0:
         k = int(np.argmin(np.abs(times - t)))
         return float(times[k]), p[k]
     sel = np.abs(times - t) <= 0.5 * window
     if not sel.any():
         sel = np.abs(times - t) == np.abs(times - t).min()
-    return t, p[sel].mean(axis=0)
+    wet = np.isfinite(p[sel]).any(axis=0)
+    return t, np.where(wet, np.nan_to_num(p[sel], nan=0.0).mean(axis=0), np.nan)
+
+
+def _rms_both_wet(a, b) -> tuple[float, int]:
+    """RMS of a - b over the probes wet in both profiles [same unit], and their number."""
+    both = np.isfinite(a) & np.isfinite(b)
+    return _rms((a - b)[both]), int(both.sum())
 
 
 @dataclass
@@ -276,16 +292,21 @@ def compare(scene: Scene, sph_h5: Path, vof_h5: Path, figdir: Path) -> Compariso
         for key, est in (("wall/pressure_shepard", "Shepard"), ("wall/pressure_alpha", "eq. 8")):
             _, ps = _profile(sph, t, key)
             _, pv = _profile(vof, t)
-            m[f"RMS p SPH ({est}) - VOF, t = {t:g} s"] = _rms(ps - pv) / 1e3
+            rms, n = _rms_both_wet(ps, pv)
+            m[f"RMS p SPH ({est}) - VOF, t = {t:g} s"] = rms / 1e3
             _, psm = _profile(sph, t, key, MEAN_WINDOW)
             _, pvm = _profile(vof, t, window=MEAN_WINDOW)
+            rms_m, n_m = _rms_both_wet(psm, pvm)
             m[f"RMS p SPH ({est}) - VOF, mean over t = {t:g} -+ {MEAN_WINDOW / 2:g} s"] = \
-                _rms(psm - pvm) / 1e3
+                rms_m / 1e3
             for k in list(m)[-2:]:
                 u[k] = "kPa"
+            if est == "Shepard":
+                cmp_.notes.append(f"profile at {t:g} s: {n} probes wet in both codes "
+                                  f"(instant), {n_m} (window)")
         profiles[t] = (_profile(sph, t), _profile(sph, t, window=MEAN_WINDOW),
                        _profile(vof, t), _profile(vof, t, window=MEAN_WINDOW))
-    m["RMS hydrostatic (reference scale)"] = _rms(hyd) / 1e3
+    m["RMS hydrostatic (reference scale)"] = _rms(hyd[hyd > 0]) / 1e3
     u["RMS hydrostatic (reference scale)"] = "kPa"
     # wall force
     t_s, f_s = np.asarray(sph["wall/time"]), np.asarray(sph["wall/force_shepard"])
@@ -297,8 +318,9 @@ def compare(scene: Scene, sph_h5: Path, vof_h5: Path, figdir: Path) -> Compariso
         u[f"peak wall force, {label}"] = "kN/m"
         m[f"time of the peak wall force, {label}"] = float(t[k])
         u[f"time of the peak wall force, {label}"] = "s"
-        late = t >= 5.0
-        m[f"mean wall force 5-40 s, {label}"] = float(np.nanmean(f[late])) / 1e3
+        late = (t >= 5.0) & np.isfinite(f)
+        m[f"mean wall force 5-40 s, {label}"] = float(f[late].mean()) / 1e3 if late.any() \
+            else float("nan")
         u[f"mean wall force 5-40 s, {label}"] = "kN/m"
     # the SPH force carries acoustic noise: also compare 1 s means
     grid = np.arange(0.5, min(t_s[-1], t_v[-1]) - 0.5 + 1e-9, 0.5)
@@ -509,12 +531,17 @@ def _markdown(path: Path, reps, comparisons, timing, size) -> Path:
         L += [""] + [f"- {n}" for n in c.notes]
         s, v = t["sph"], t["vof"]
         if s and v:
+            cpu_s, cpu_v = cpu_seconds(s, v)
             L.append(f"- wall time: SPH (LAMMPS, `{t['sph_run']}`) loop {s['loop_time_s']:.0f} s "
                      f"for {s['steps']} steps on {s['ranks']} ranks ({s['cpu_use_percent']}% CPU "
                      f"use); VOF (interFoam, `{t['vof_run']}`) clock {v.get('clock_time_s', 0):.0f}"
                      f" s, execution (CPU) {v.get('execution_time_s', 0):.0f} s for {v['steps']} "
-                     f"steps, {v['cells']} cells on {v['ranks']} ranks (load average at its start "
-                     f"{v['load_average_at_start']})")
+                     f"steps, {v['cells']} cells on {v['ranks']} rank(s) (1/5/15-min load averages "
+                     f"of the 2-core machine at its start {v['load_average_start']}, end "
+                     f"{v['load_average_end']})")
+            L.append(f"- CPU time (less sensitive to the load than clock time): SPH {cpu_s:.0f} "
+                     f"core-s (loop x ranks x CPU use), VOF {cpu_v:.0f} core-s (execution time x "
+                     f"ranks): VOF / SPH = {cpu_v / cpu_s:.2f}")
         L += [""] + [f"![{Path(f).stem}]({Path(f).name})" for f in c.figures] + [""]
     path.write_text("\n".join(L) + "\n")
     return path
