@@ -139,6 +139,24 @@ _HEADER = re.compile(rb"ITEM: TIMESTEP\n(\d+)\nITEM: NUMBER OF ATOMS\n(\d+)\n"
                      rb"ITEM: BOX BOUNDS[^\n]*\n([^\n]*)\n([^\n]*)\n([^\n]*)\n"
                      rb"ITEM: ATOMS ([^\n]*)\n")
 _COLUMNS_CACHE: dict = {}
+# box lines -> (lo, hi): a fixed box repeats the same three lines in every frame, and parsing
+# them was a third of the index time; bounded, for shrink-wrapped boxes that change every frame
+_BOX_CACHE: dict = {}
+_BOX_CACHE_SIZE = 4096
+
+
+def _parse_box(lines) -> tuple:
+    box = _BOX_CACHE.get(lines)
+    if box is None:
+        lo, hi = [], []
+        for line in lines:
+            fields = line.split()
+            lo.append(float(fields[0]))
+            hi.append(float(fields[1]))
+        if len(_BOX_CACHE) >= _BOX_CACHE_SIZE:
+            _BOX_CACHE.clear()
+        box = _BOX_CACHE[lines] = (tuple(lo), tuple(hi))
+    return box
 
 
 def _parse_header(buf: bytes, start: int):
@@ -150,15 +168,13 @@ def _parse_header(buf: bytes, start: int):
     m = _HEADER.match(buf, start)
     if m is not None:
         try:
-            lo, hi = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
-            for d in range(3):
-                fields = m.group(3 + d).split()
-                lo[d], hi[d] = float(fields[0]), float(fields[1])
-            cols = _COLUMNS_CACHE.get(m.group(6))
+            step, n_atoms, b1, b2, b3, names = m.groups()
+            lo, hi = _parse_box((b1, b2, b3))
+            cols = _COLUMNS_CACHE.get(names)
             if cols is None:
                 cols = _COLUMNS_CACHE.setdefault(
-                    m.group(6), tuple(c.decode() for c in m.group(6).split()))
-            return int(m.group(1)), int(m.group(2)), lo, hi, cols, m.end()
+                    names, tuple(c.decode() for c in names.split()))
+            return int(step), int(n_atoms), lo, hi, cols, m.end()
         except (ValueError, IndexError):
             pass  # let the general parser say what is wrong
     return _parse_header_lines(buf, start)
@@ -292,6 +308,7 @@ class LammpsDump:
         self.on_corrupt = on_corrupt
         self.corrupt: DumpCorruptError | None = None
         self._fh = None
+        self._lines_checked = False  # every indexed frame's atom lines counted
         self._index()
         self.set_columns(columns)
 
@@ -359,6 +376,7 @@ class LammpsDump:
                 eof = not chunk
                 buf += chunk
             file_end = base + len(buf)
+        self._lines_checked = stop
         if recs and len({r[6] for r in recs}) != 1:
             raise ValueError(f"{self.filename}: the ATOMS columns change between frames")
         self.file_columns = recs[0][6] if recs else ()
@@ -518,43 +536,68 @@ class LammpsDump:
 
     def _parse_batch(self, batch):
         fh = self._file()
+        batch = [int(f) for f in batch]
+        starts, ends = self._atoms_offsets[batch].tolist(), self._ends[batch].tolist()
+        counts = self.n_atoms[batch].tolist()
         blocks = []
         k = 0
         while k < len(batch):  # one read per run of consecutive frames
             m = k
             while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
                 m += 1
-            start = int(self._atoms_offsets[batch[k]])
+            start = starts[k]
             fh.seek(start)
-            raw = _read(fh, int(self._ends[batch[m]]) - start)
-            for f in batch[k:m + 1]:
-                a = int(self._atoms_offsets[f]) - start
-                b = int(self._ends[f]) - start
-                block = raw[a:b]
-                n_lines = block.count(b"\n")
-                if n_lines != self.n_atoms[f]:
-                    raise DumpCorruptError(self.filename, int(f), f"has {n_lines} atom lines, "
-                                           f"header says {self.n_atoms[f]}",
-                                           step=int(self.steps[f]),
-                                           byte=int(self._offsets[f]))
+            raw = _read(fh, ends[m] - start)
+            for n in range(k, m + 1):
+                block = raw[starts[n] - start:ends[n] - start]
+                if not self._lines_checked:  # (the stop-mode index has counted them)
+                    n_lines = block.count(b"\n")
+                    if n_lines != counts[n]:
+                        f = batch[n]
+                        raise DumpCorruptError(self.filename, f, f"has {n_lines} atom lines, "
+                                               f"header says {counts[n]}",
+                                               step=int(self.steps[f]),
+                                               byte=int(self._offsets[f]))
                 blocks.append(block)
             k = m + 1
-        counts = self.n_atoms[batch]
+        total = sum(counts)
         ncols = len(self.columns)
-        if counts.sum() == 0 or ncols == 0:
-            table = np.empty((int(counts.sum()), ncols))
+        if total == 0 or ncols == 0:
+            table = np.empty((total, ncols))
         else:
-            try:
-                table = np.loadtxt(io.BytesIO(b"".join(blocks)), usecols=self._usecols,
-                                   ndmin=2, dtype=float, comments=None)
-            except ValueError:
+            table = self._parse_lines(b"".join(blocks))
+            if table is None:
                 self._raise_unreadable(batch, blocks)
-        bounds = np.concatenate([[0], np.cumsum(counts)])
-        for n, f in enumerate(batch):
-            rows = table[bounds[n]:bounds[n + 1]]
-            data = {c: rows[:, i] for i, c in enumerate(self.columns)}
-            yield DumpFrame(int(f), int(self.steps[f]), float(self.steps[f] * self.dt),
-                            self.box_lo[f], self.box_hi[f], data, int(counts[n]))
+        columns, dt, lo, hi = self.columns, self.dt, self.box_lo, self.box_hi
+        a = 0
+        for f, n in zip(batch, counts):
+            rows = table[a:a + n]
+            a += n
+            step = int(self.steps[f])
+            yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
+                            {c: rows[:, i] for i, c in enumerate(columns)}, n)
+
+    def _parse_lines(self, text: bytes):
+        """The atom lines `text` as a float table of the selected columns; None if one does
+        not parse.  LAMMPS separates the fields by one space; numpy's loadtxt splits on that
+        single character ~5 % faster than on any whitespace.  That fast path is taken only when
+        the first line splits into exactly the file's columns that way (a file with padded
+        fields takes the whitespace parser); loadtxt refuses a later line with another count,
+        and both parsers convert the same field text, so the numbers are identical."""
+        first = text[:text.find(b"\n")]
+        fields = first.split(b" ")
+        fast = len(fields) == len(self.file_columns) and all(fields)
+        try:
+            if fast:
+                try:
+                    return np.loadtxt(io.BytesIO(text), usecols=self._usecols, ndmin=2,
+                                      dtype=float, comments=None, delimiter=" ")
+                except ValueError:
+                    pass  # e.g. a double space in a later line: let the general parser judge
+            return np.loadtxt(io.BytesIO(text), usecols=self._usecols, ndmin=2, dtype=float,
+                              comments=None)
+        except ValueError:
+            return None
 
     def _raise_unreadable(self, batch, blocks):
         """A batch did not parse: raise DumpCorruptError for its first unreadable frame."""
