@@ -25,16 +25,17 @@ def metric(rep, start: str):
 def test_report_and_summary_are_written(ci):
     out, report, reports = ci
     text = report.read_text()
-    for title in ("Hydrostatic tank", "surge front", "P1", "Goda"):
+    for title in ("Hydrostatic tank", "surge front", "P1", "Goda", "Piston wavemaker",
+                  "Seawall vs Goda"):
         assert title in text
     summary = json.loads((out / "summary.json").read_text())
-    assert set(summary) == {"hydrostatic", "front", "p1", "goda"}
+    assert set(summary) == {"hydrostatic", "front", "p1", "flume", "goda_wall", "goda"}
     for rep in reports.values():
         for fig in rep.figures:
             assert fig.stat().st_size > 10_000
         if rep.run_dir is not None:  # every run keeps its log; wall-pressure cases their HDF5
             assert (rep.run_dir / "log.lammps").is_file()
-            if rep.name != "front":
+            if rep.name in ("hydrostatic", "p1"):
                 assert list(rep.run_dir.glob("results_*.h5"))
 
 
@@ -59,6 +60,6 @@ def test_hydrostatic_tank_settles(ci):
 def test_p1_reported_for_every_estimator(ci):
     p1 = ci[2]["p1"]
     rises = [m for m in p1.metrics if m.name.startswith("first rise")]
-    assert len(rises) == 4
+    assert len(rises) == 7  # eq. 8, Shepard 0/h/2h, wide kernel, wall-normal fit and mean
     # missed at this size (the SPH front arrives ~20 % late, see the report): stated bound
     assert min(m.value for m in rises) < 30.0

@@ -5,6 +5,7 @@ Cases (each a scene file that models only what it needs):
   front         dam break, surge front x/a vs T = t sqrt(2g/a) against Martin & Moyce (1952)
   p1            dam break (Zhou 1999 / Buchner 2002), wall pressure P1 against Buchner
   flume         piston wavemaker: wave height at 1, 2, 3 wavelengths vs the Biesel target
+  goda_wall     non-breaking regular wave on the 1:20 slope: wall pressure vs Goda (2000)
   goda          our Goda (2000) implementation against published check values
 
 Every wall-pressure metric is reported for several estimators: the paper's eq. (8) with
@@ -30,7 +31,8 @@ import numpy as np
 from seawall.gauges import wave_heights
 from seawall.lammps import parse_thermo
 from seawall.pipeline import run_scene
-from seawall.reduce import reduce_run
+from seawall.estimators import estimator_series
+from seawall.reduce import WALL_DUMP, find_dump, reduce_run
 from seawall.results import read_results
 from seawall.runtime import repo_root
 from seawall.scene import Scene, derived, load_scene, paddle_motion
@@ -39,9 +41,9 @@ from seawall import geometry, waves
 # particle spacing [m] per case and size; "full" gives the documented numbers
 SIZES = {
     "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8),
-           "flume": (1.0 / 30.0, 15.0)},
+           "flume": (1.0 / 30.0, 15.0), "goda_wall": (0.2, 22.0)},
     "full": {"hydrostatic": (0.01, 10.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
-             "flume": (0.025, 15.0)},
+             "flume": (0.025, 15.0), "goda_wall": (0.1, 22.0)},
 }
 # (dx [m], t_end [s]); averaging window of the hydrostatic case: the last AVERAGE_LAST s
 AVERAGE_LAST = {"ci": 1.0, "full": 2.0}
@@ -157,9 +159,31 @@ def _pressure(res, label: str) -> np.ndarray:
     return np.asarray(res[key])
 
 
+def _estimates(run_dir: Path, scene: Scene) -> dict[str, tuple]:
+    """label -> (t [s], z [m], p [Pa] shape [time, z]) for every estimator compared: the
+    reducer's (eq. 8 on the face, Shepard at the OFFSETS_H set-backs) and the variants of
+    seawall.estimators (wider probe kernel, wall-normal line fit and mean)."""
+    d = derived(scene)
+    out = {}
+    for label, path in _reduce_variants(run_dir, d["h"]).items():
+        res = read_results(path)
+        out[label] = (np.asarray(res["wall/time"]), np.asarray(res["wall/z"]),
+                      _pressure(res, label))
+    z = out["alpha"][1]
+    var = estimator_series(find_dump(run_dir, WALL_DUMP), x_wall=d["x_wall"], z=z, h=d["h"],
+                           mass=d["mass"], rho0=scene.fluid.rho0, c0=d["c0"],
+                           gamma=scene.fluid.gamma, dt=d["dt"], kernel=scene.resolution.kernel)
+    for label in ("wide", "fit", "mean"):
+        out[label] = (var["time"], z, var[label])
+    return out
+
+
 def _label(label: str) -> str:
-    return "eq. (8) alpha_cut = 2 on the face" if label == "alpha" else \
-        f"Shepard, {label.split('_')[1].replace('h', ' h')} from the face"
+    fixed = {"alpha": "eq. (8) alpha_cut = 2 on the face",
+             "wide": "Shepard with a 2h probe kernel (support 4h) on the face",
+             "fit": "wall-normal line fit over 4h, at the face",
+             "mean": "wall-normal mean over 4h"}
+    return fixed.get(label) or f"Shepard, {label.split('_')[1].replace('h', ' h')} from the face"
 
 
 # ------------------------------------------------------------------------------------------
@@ -190,14 +214,12 @@ def _hydrostatic_one(rep: CaseReport | None, scene: Scene, size: str, out_dir: P
     rho_g = scene.fluid.rho0 * scene.fluid.g
     window = AVERAGE_LAST[size]
     profiles = {}
-    for label, path in _reduce_variants(run_dir, h).items():
-        res = read_results(path)
-        t = np.asarray(res["wall/time"])
-        z = np.asarray(res["wall/z"]) - d["y_wall_toe"]
+    for label, (t, z, pressure) in _estimates(run_dir, scene).items():
+        z = z - d["y_wall_toe"]
         keep = z <= H - 2.0 * h  # the top 2h: the free-surface kernel deficit
         with warnings.catch_warnings():  # probes above the water are NaN (dry) in every frame
             warnings.simplefilter("ignore", RuntimeWarning)
-            mean = np.nanmean(_pressure(res, label)[t >= t[-1] - window], axis=0)
+            mean = np.nanmean(pressure[t >= t[-1] - window], axis=0)
         exact = rho_g * (H - z)
         err = np.abs(mean - exact)[keep] / (rho_g * H)
         profiles[label] = (z, mean)
@@ -308,7 +330,7 @@ def dambreak_p1(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMEN
 
 
 def _p1_one(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str) -> CaseReport:
-    dx, h = scene.resolution.dx, derived(scene)["h"]
+    dx = scene.resolution.dx
     tp = _tprefix(treatment)
     run_dir, wall = _run(scene, out_dir / _tname("p1", treatment))
     H, g, rho = scene.geometry.ds, scene.fluid.g, scene.fluid.rho0
@@ -327,10 +349,9 @@ def _p1_one(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str)
     t_hit = np.interp(scene.geometry.L - 1.5 * dx, x_front, t_front) * math.sqrt(g / H)
     rep.notes.append(f"{treatment}: SPH front reaches the wall at t sqrt(g/H) = {t_hit:.3f}")
     series = {}
-    for label, path in _reduce_variants(run_dir, h).items():
-        res = read_results(path)
-        ts = np.asarray(res["wall/time"]) * math.sqrt(g / H)
-        p = _pressure(res, label)[:, 0] / (rho * g * H)
+    for label, (t, _z, pressure) in _estimates(run_dir, scene).items():
+        ts = t * math.sqrt(g / H)
+        p = pressure[:, 0] / (rho * g * H)
         series[label] = (ts, p)
         rise = first_rise(ts, p)
         rise_err = abs(rise - rise_exp) / rise_exp
@@ -431,6 +452,104 @@ def flume(size: str, out_dir: Path) -> CaseReport:
 
 
 # ------------------------------------------------------------------------------------------
+# seawall vs Goda: a non-breaking regular wave on the 1:20 slope
+# ------------------------------------------------------------------------------------------
+
+GODA_SMOOTH = 0.2  # s: running mean that removes the acoustic noise (2 depth / c0 ~ 0.13 s)
+
+
+def goda_window(scene: Scene) -> tuple[float, float, float, float]:
+    """(t_from, t_to [s], incident height at the wall [m], at the paddle [m]).
+
+    The steady part of the wave train (after the ramp reaches 95 %) arrives at the wall at the
+    group velocity (mean of paddle and wall depth); waves reflected by the wall and then by the
+    paddle (a reflecting piston) return one round trip later.  The incident height follows
+    from the paddle law (Biesel at the paddle depth) shoaled linearly to the wall depth,
+    H_wall = H_paddle sqrt(c_g,paddle / c_g,wall)."""
+    g, p = scene.geometry, scene.paddle
+    A, omega = paddle_motion(scene)
+    T = 2.0 * math.pi / omega
+    h_pad = float(geometry.still_water_depth(scene, g.x0))
+    h_wall = g.ds
+    cg_pad, cg_wall = (waves.group_velocity(T, h, scene.fluid.g) for h in (h_pad, h_wall))
+    H_pad = 2.0 * A * waves.piston_height_to_stroke(waves.wavenumber(T, h_pad, scene.fluid.g),
+                                                    h_pad)
+    travel = g.L / (0.5 * (cg_pad + cg_wall))
+    ramp = p.t_start + math.log(1.0 / (1.0 - RAMP_FRACTION)) / -p.lam
+    return (ramp + travel, min(scene.time.t_end, ramp + 3.0 * travel),
+            H_pad * math.sqrt(cg_pad / cg_wall), H_pad)
+
+
+def _running_mean(t: np.ndarray, p: np.ndarray, width: float) -> np.ndarray:
+    n = max(1, int(round(width / float(np.median(np.diff(t))))))
+    kernel = np.ones(n) / n
+    return np.apply_along_axis(lambda c: np.convolve(c, kernel, mode="same"), 0, p)
+
+
+def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami") -> CaseReport:
+    dx, t_end = SIZES[size]["goda_wall"]
+    scene = load_scene(scene_file("seawall_regular")).replace(
+        {"resolution.dx": dx, "time.t_end": t_end, "walls.treatment": treatment,
+         "output.snapshot_interval": 0.0, "output.restart_interval": 0.0})
+    d = derived(scene)
+    run_dir, wall = _run(scene, out_dir / _tname("goda_wall", treatment))
+    res = read_results(reduce_run(run_dir))
+    t0, t1, H_wall, H_pad = goda_window(scene)
+    A, omega = paddle_motion(scene)
+    T, h = 2.0 * math.pi / omega, scene.geometry.ds
+    rho, g = scene.fluid.rho0, scene.fluid.g
+    # no mound: d = h; breaking depth 5 H seaward on the 1:20 slope
+    ref = waves.goda(wave_height=H_wall, period=T, depth=h, d=h,
+                     depth_breaking=h + scene.geometry.slope * 5.0 * H_wall, rho=rho, g=g)
+    t = np.asarray(res["wall/time"])
+    z = np.asarray(res["wall/z"]) - d["y_swl"]          # height above still water
+    p = np.nan_to_num(np.asarray(res["wall/pressure_shepard"]), nan=0.0)
+    wave_p = p - rho * g * np.maximum(-z, 0.0)[None, :]   # minus the still-water pressure
+    sel = (t >= t0) & (t <= t1)
+    smooth = _running_mean(t, wave_p, GODA_SMOOTH)
+    p_swl_raw = float(np.max([np.interp(0.0, z, row) for row in wave_p[sel]]))
+    p_swl = float(np.max([np.interp(0.0, z, row) for row in smooth[sel]]))
+    rep = CaseReport("goda_wall", "Seawall vs Goda (2000): non-breaking regular wave on the "
+                     "1:20 slope", "seawall_regular.toml", dx,
+                     geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    rep.metrics.append(Metric(f"max wave pressure at the still-water level / Goda p1, "
+                              f"{GODA_SMOOTH:g} s running mean", p_swl / ref.p1, "-"))
+    rep.metrics.append(Metric("the same, unfiltered", p_swl_raw / ref.p1, "-"))
+    profile = smooth[sel].max(axis=0)
+    goda_z = waves.goda_profile(z, ref, h)
+    wet = (z >= -h) & (z <= ref.eta_star)
+    rms = float(np.sqrt(np.mean((profile[wet] - goda_z[wet]) ** 2)))
+    rep.metrics.append(Metric("RMS of (max wave pressure profile - Goda profile) / p1 over "
+                              "the bed .. eta*", rms / ref.p1, "-"))
+    rep.notes.append(
+        f"conditions: walls {treatment}, Shepard on the face; wave T = {T:.3g} s, incident "
+        f"H = {H_pad:.3f} m at the paddle (Biesel, stroke {2 * A:.3f} m), {H_wall:.3f} m at the "
+        f"wall (linear shoaling), depth {h:g} m at the wall (no mound: d = h); Goda p1 = "
+        f"{ref.p1 / 1000:.3f} kPa, eta* = {ref.eta_star:.3f} m, alpha1 = {ref.alpha1:.3f}; "
+        f"window t = [{t0:.1f}, {t1:.1f}] s (incident + once-reflected waves); "
+        f"measured {p_swl / 1000:.3f} kPa ({p_swl_raw / 1000:.3f} kPa unfiltered)")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 5))
+    ax.plot(profile / 1000, z, ".-", label=f"SPH max over the window ({GODA_SMOOTH:g} s mean)")
+    zz = np.linspace(-h, ref.eta_star, 100)
+    ax.plot(waves.goda_profile(zz, ref, h) / 1000, zz, "k-", label="Goda (2000)")
+    ax.axhline(0.0, color="0.6", lw=0.8)
+    ax.set_xlabel("wave pressure p - rho g max(-z, 0) [kPa]")
+    ax.set_ylabel("z above still water [m]")
+    ax.set_ylim(-h - 0.2, ref.eta_star + 0.5)
+    ax.set_title(f"Seawall, regular wave H = {H_wall:.2f} m, T = {T:.3g} s, dx = {dx:g} m",
+                 fontsize=8)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    rep.figures.append(out_dir / "goda_wall_profile.png")
+    fig.savefig(rep.figures[-1], dpi=110)
+    plt.close(fig)
+    return rep
+
+
+# ------------------------------------------------------------------------------------------
 # Goda (2000): the implementation against published check values
 # ------------------------------------------------------------------------------------------
 
@@ -449,8 +568,6 @@ def goda_reference() -> CaseReport:
                   for T, h, g, L in data_rows("deltares_goda_wavelength_check.csv"))
     rep.metrics.append(Metric("max |L - L_table| over 5 Goda table entries", worst_l, "m",
                               "<= 0.01 m (2 decimals)", worst_l <= 0.01))
-    rep.notes.append("the seawall-vs-Goda comparison of a simulated non-breaking wave is not "
-                     "done yet (needs the regular-wave paddle scene)")
     return rep
 
 
@@ -459,7 +576,7 @@ def goda_reference() -> CaseReport:
 # ------------------------------------------------------------------------------------------
 
 CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1,
-         "flume": flume}
+         "flume": flume, "goda_wall": goda_wall}
 
 
 def write_report(reports: list[CaseReport], path: Path, size: str) -> Path:
