@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -121,7 +122,11 @@ def test_case_files(tmp_path):
                     .read_text()).group(2).split()
     assert float(box[1]) == pytest.approx(geometry.y_swl(s))
     u = (tmp_path / "0/U").read_text()
-    assert "uniformFixedValue" in u and u.count(" 0 0))") == len(fc.paddle_table(s))
+    assert "variableHeightFlowRateInletVelocity" in u
+    rows = re.search(r"flowRate\s+table\s*\((.*?)\n\s*\);", u, re.S).group(1)
+    q = np.array([[float(v) for v in t.split()] for t in re.findall(r"\(([^()]+)\)", rows)])
+    tab = fc.paddle_table(s)
+    np.testing.assert_allclose(q, np.column_stack([tab[:, 0], tab[:, 1] * 4.0]), atol=1e-8)
     assert "value 4" in (tmp_path / "constant/hRef").read_text()
     assert "rho             1000;" in (tmp_path / "constant/transportProperties").read_text()
     assert m.n_cells > 0
@@ -188,14 +193,20 @@ def test_missing_bashrc_says_how_to_install(monkeypatch, tmp_path):
 
 
 def test_cli_without_openfoam_on_path_exits_7_with_the_hint(tmp_path):
+    # a PATH with the shell tools the bashrc needs but no OpenFOAM binaries
     fake = tmp_path / "bin"
     fake.mkdir()
+    for tool in ("bash", "env", "dirname", "basename", "cat", "sed", "grep", "uname", "id"):
+        if shutil.which(tool):
+            (fake / tool).symlink_to(shutil.which(tool))
     env = dict(os.environ, PATH=str(fake), PYTHONPATH=str(Path(fc.__file__).parents[2]))
     out = subprocess.run([sys.executable, "-m", "seawall.cli", "foam",
                           str(SCENES / "dambreak_martin_moyce.toml"), "--out",
                           str(tmp_path / "case")], env=env, capture_output=True, text=True)
     assert out.returncode == 7, out.stderr
     assert "apt-get install -y openfoam" in out.stderr
+    if fc.foam_bashrc().is_file():  # installed, but not on this PATH
+        assert "OpenFOAM tools not on PATH: blockMesh, setFields, interFoam" in out.stderr
     assert not (tmp_path / "case" / "log.interFoam").exists()
 
 

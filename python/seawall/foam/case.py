@@ -15,9 +15,12 @@ The case is built from the Scene object (``build_case``):
 - patches: ``paddle`` (x = x0), ``seawall`` (x = x_wall), ``bed`` (slip: the SPH walls are a
   repulsive force without friction), ``atmosphere`` (the top: total pressure 0, in/outflow).
 - the paddle as the paper modelled it in Flow-3D: an inflow boundary at x0 whose velocity is
-  the exact derivative of eq. (6), ``seawall.paddle.paddle_velocity``, given to a
-  uniformFixedValue as a table (linear interpolation, 200 points per period).  Without a
-  paddle it is a slip wall.
+  the exact derivative of eq. (6), ``seawall.paddle.paddle_velocity``, as the piston's
+  volume flux u(t) h (h the still-water depth at x0) through the wet part of the boundary
+  (variableHeightFlowRateInletVelocity + variableHeightFlowRate for alpha, a table with
+  linear interpolation, 200 points per period).  A uniform u over the whole boundary with a
+  zero-gradient alpha pumped water in (more of the face is wet on the push than on the pull:
+  +71 % water in 40 s of the paper scene).  Without a paddle it is a slip wall.
 - laminar, water rho0 and air (inputs/foam/constant/transportProperties), MULES, adjustable
   time step (maxCo = maxAlphaCo = 1, maxDeltaT: max_time_step).
 - output: p and alpha.water on the seawall patch's faces (patchProbes, every time step;
@@ -29,8 +32,8 @@ The case is built from the Scene object (``build_case``):
 (seawall.results): /wall (p where alpha >= 0.5 at the probe, NaN where dry; both
 estimator columns hold the same p; kernel_sum holds alpha.water there), /surface (per cell
 column the highest alpha = 0.5 crossing, linearly interpolated between cell centres) and
-/paddle (commanded eq. 6; "measured" = x0 + the integral of the inflow velocity the solver
-applied, from the patch flux), so seawall.plots draws it like an SPH run.
+/paddle (commanded eq. 6; "measured" = x0 + the integral of the patch's volume flux / h,
+what the solver applied), so seawall.plots draws it like an SPH run.
 
 Pressures: interFoam's p with hRef = y_swl is the gauge pressure against the air at the
 still-water level (p_rgh = 0 at the top; the air column between, rho_air g (y_top - y_swl),
@@ -279,17 +282,31 @@ def paddle_table(scene: Scene, t_end: float | None = None) -> np.ndarray:
     return np.column_stack([t, paddle_velocity(t, p.amplitude, p.lam, p.omega, p.t_start)])
 
 
+def paddle_depth(scene: Scene) -> float:
+    """Still-water depth at the paddle x0 [m]: the piston's flux is u(t) times it."""
+    return float(geometry.still_water_depth(scene, scene.geometry.x0))
+
+
 def _probe_heights(scene: Scene) -> np.ndarray:
     return geometry.probe_heights(scene)
 
 
 def _fields(scene: Scene, mesh: Mesh) -> dict[str, str]:
     if scene.paddle is not None:
-        rows = "\n".join(f"            ({t:.8g} ({u:.10g} 0 0))" for t, u in paddle_table(scene))
-        paddle_u = ("        type            uniformFixedValue;\n"
-                    "        // eq. (6)'s exact derivative (seawall.paddle.paddle_velocity)\n"
-                    f"        uniformValue    table\n        (\n{rows}\n        );\n")
-        paddle_alpha, paddle_p = "        type zeroGradient;\n", "        type fixedFluxPressure;\n"
+        # the piston's volume flux u(t) h_paddle through the wet part of the patch: a uniform
+        # u over the whole face would pump water in (more of the face is wet on the push than
+        # on the pull: +71 % water in 40 s of the paper scene)
+        h = paddle_depth(scene) * THICKNESS
+        rows = "\n".join(f"            ({t:.8g} {u * h:.10g})" for t, u in paddle_table(scene))
+        paddle_u = ("        type            variableHeightFlowRateInletVelocity;\n"
+                    "        alpha           alpha.water;\n"
+                    "        // eq. (6)'s exact derivative (seawall.paddle.paddle_velocity) x the\n"
+                    "        // still-water depth at the paddle [m^3/s per metre]\n"
+                    f"        flowRate        table\n        (\n{rows}\n        );\n"
+                    "        value           uniform (0 0 0);\n")
+        paddle_alpha = ("        type variableHeightFlowRate;\n        lowerBound 0;\n"
+                        "        upperBound 0.9;\n        value uniform 0;\n")
+        paddle_p = "        type fixedFluxPressure;\n"
     else:
         paddle_u, paddle_alpha = "        type slip;\n", "        type zeroGradient;\n"
         paddle_p = "        type fixedFluxPressure;\n"
@@ -678,8 +695,7 @@ def reduce_case(case: Path, scene: Scene, output: Path | None = None) -> Path:
     if scene.paddle is not None:
         tq, q = read_probes(_probe_file(case, "paddleFlux", "surfaceFieldValue.dat"))
         x0 = scene.geometry.x0
-        area = (derived(scene)["y_top"] - float(geometry.bed_height(scene, x0))) * THICKNESS
-        v = -q[:, 0] / area  # phi > 0 leaves the domain: the inflow is -phi
+        v = -q[:, 0] / (paddle_depth(scene) * THICKNESS)  # phi > 0 leaves: the inflow is -phi
         x = x0 + np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(tq))])
         law = scene.paddle
         paddle = {"time": tq, "step": np.arange(1, tq.size + 1, dtype=np.int64),

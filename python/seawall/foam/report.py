@@ -38,7 +38,12 @@ from ..validation import write_report as write_validation_report
 from . import case as fc
 
 SEAWALL_SCENES = ("seawall_paper", "seawall_regular")
-SEAWALL_DX = 0.1          # m: SPH dx and VOF cell of the cross-check
+SEAWALL_DX = 0.1          # m: SPH dx of the cross-check (runs/demo's)
+# VOF cell [m] per scene: the regular scene at the SPH's 0.1 m; the paper scene at 0.2 m
+# because at 0.1 m its paddle's jets (17-40 m/s in the first cell column) cut interFoam's
+# Courant step from 0.0063 to 0.0013 s within 7 s (1,590 steps for 7.7 s simulated; 40 s
+# would have taken ~1.5 h on the shared machine)
+VOF_CELL = {"seawall_paper": 0.2, "seawall_regular": 0.1}
 SNAPSHOT_TIME = 20.0      # s, paper Fig. 6
 MEAN_WINDOW = 1.0         # s, the time-mean profiles average t -+ MEAN_WINDOW / 2
 REFEREE = {"p1": "dambreak_buchner", "front": "dambreak_martin_moyce"}
@@ -460,8 +465,8 @@ def _fig_eta(scene, series, y_swl, path: Path) -> Path:
 # the report
 # --------------------------------------------------------------------------------------------
 
-def seawall_scene(name: str) -> Scene:
-    return load_scene(scene_file(name)).replace({"resolution.dx": SEAWALL_DX})
+def seawall_scene(name: str, dx: float = SEAWALL_DX) -> Scene:
+    return load_scene(scene_file(name)).replace({"resolution.dx": dx})
 
 
 def write_report(out_dir: Path | str = "results/foam", runs: Path | str = "runs/foam", *,
@@ -480,7 +485,8 @@ def write_report(out_dir: Path | str = "results/foam", runs: Path | str = "runs/
     for name in scenes:
         scene = seawall_scene(name)
         vof_dir, sph_dir = runs / f"vof_{name}", runs / f"sph_{name}"
-        vof_h5 = vof_run(scene, vof_dir, foam_np, log)
+        vof_h5 = vof_run(seawall_scene(name, VOF_CELL.get(name, SEAWALL_DX)), vof_dir, foam_np,
+                         log)
         sph_h5 = sph_run(scene, sph_dir, np_, log)
         comparisons.append(compare(scene, sph_h5, vof_h5, out_dir))
         timing[name] = {"sph": sph_wall_time(Path(sph_h5).parent),
@@ -507,9 +513,11 @@ def write_report(out_dir: Path | str = "results/foam", runs: Path | str = "runs/
 def _markdown(path: Path, reps, comparisons, timing, size) -> Path:
     L = ["# Cross-check: SPH (LAMMPS) against VOF (OpenFOAM interFoam)", "",
          "Regenerate: `seawall foam --report` (runs what is missing under runs/foam/, reuses "
-         "the rest; `make demo` provides the paper scene's SPH run). Both seawall scenes at "
-         f"dx = cell = {SEAWALL_DX:g} m over 40 s; the VOF mesh follows the 1:20 bed "
-         "(python/seawall/foam/case.py).", "",
+         "the rest; `make demo` provides the paper scene's SPH run). SPH at dx = "
+         f"{SEAWALL_DX:g} m, VOF cells "
+         + ", ".join(f"{k} {v:g} m" for k, v in VOF_CELL.items())
+         + " (see VOF_CELL in python/seawall/foam/report.py for why), 40 s; the VOF mesh "
+         "follows the 1:20 bed (python/seawall/foam/case.py).", "",
          "## 1. The referee: VOF dam breaks", "",
          f"Resolution: the SPH validation's `{size}` size (cell = its dx). Metrics as in "
          "`seawall validate` ([referee.md](referee.md)).", "",
