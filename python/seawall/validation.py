@@ -456,6 +456,7 @@ def flume(size: str, out_dir: Path) -> CaseReport:
 # ------------------------------------------------------------------------------------------
 
 GODA_SMOOTH = 0.2  # s: running mean that removes the acoustic noise (2 depth / c0 ~ 0.13 s)
+GODA_WET_THRESHOLD = 0.05  # kernel sum of a wet probe (reducer default 0.2; see goda_wall)
 
 
 def goda_window(scene: Scene) -> tuple[float, float, float, float]:
@@ -481,9 +482,24 @@ def goda_window(scene: Scene) -> tuple[float, float, float, float]:
 
 
 def _running_mean(t: np.ndarray, p: np.ndarray, width: float) -> np.ndarray:
+    """Running mean over `width` [s] along axis 0, NaN-aware: the mean of the wet (finite)
+    samples in the window, NaN where fewer than half of them are wet."""
     n = max(1, int(round(width / float(np.median(np.diff(t))))))
-    kernel = np.ones(n) / n
-    return np.apply_along_axis(lambda c: np.convolve(c, kernel, mode="same"), 0, p)
+    kernel = np.ones(n)
+    wet = np.isfinite(p)
+    conv = lambda a: np.apply_along_axis(  # noqa: E731
+        lambda c: np.convolve(c, kernel, mode="same"), 0, a)
+    count, total = conv(wet.astype(float)), conv(np.where(wet, p, 0.0))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(count >= 0.5 * n, total / count, np.nan)
+
+
+def _at_still_water(z: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """p(t) at z = 0 [Pa], linear between the wet probes just below and above still water;
+    NaN in frames where either is dry (the surface below z = 0: no wave pressure there)."""
+    k = int(np.searchsorted(z, 0.0))
+    lo, hi = p[:, k - 1], p[:, k]
+    return lo + (hi - lo) * (0.0 - z[k - 1]) / (z[k] - z[k - 1])
 
 
 def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami") -> CaseReport:
@@ -493,7 +509,9 @@ def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami") -> CaseRepo
          "output.snapshot_interval": 0.0, "output.restart_interval": 0.0})
     d = derived(scene)
     run_dir, wall = _run(scene, out_dir / _tname("goda_wall", treatment))
-    res = read_results(reduce_run(run_dir))
+    # the default wet threshold (0.2) drops the probes within ~dx of the surface: at these dx
+    # that is most of the crest; a non-breaking wave has no spray, so a lower one is safe
+    res = read_results(reduce_run(run_dir, wet_threshold=GODA_WET_THRESHOLD))
     t0, t1, H_wall, H_pad = goda_window(scene)
     A, omega = paddle_motion(scene)
     T, h = 2.0 * math.pi / omega, scene.geometry.ds
@@ -503,21 +521,23 @@ def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami") -> CaseRepo
                      depth_breaking=h + scene.geometry.slope * 5.0 * H_wall, rho=rho, g=g)
     t = np.asarray(res["wall/time"])
     z = np.asarray(res["wall/z"]) - d["y_swl"]          # height above still water
-    p = np.nan_to_num(np.asarray(res["wall/pressure_shepard"]), nan=0.0)
+    p = np.asarray(res["wall/pressure_shepard"])          # NaN where the probe is dry
     wave_p = p - rho * g * np.maximum(-z, 0.0)[None, :]   # minus the still-water pressure
     sel = (t >= t0) & (t <= t1)
     smooth = _running_mean(t, wave_p, GODA_SMOOTH)
-    p_swl_raw = float(np.max([np.interp(0.0, z, row) for row in wave_p[sel]]))
-    p_swl = float(np.max([np.interp(0.0, z, row) for row in smooth[sel]]))
+    p_swl_raw = float(np.nanmax(_at_still_water(z, wave_p)[sel]))
+    p_swl = float(np.nanmax(_running_mean(t, _at_still_water(z, wave_p), GODA_SMOOTH)[sel]))
     rep = CaseReport("goda_wall", "Seawall vs Goda (2000): non-breaking regular wave on the "
                      "1:20 slope", "seawall_regular.toml", dx,
                      geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
     rep.metrics.append(Metric(f"max wave pressure at the still-water level / Goda p1, "
                               f"{GODA_SMOOTH:g} s running mean", p_swl / ref.p1, "-"))
     rep.metrics.append(Metric("the same, unfiltered", p_swl_raw / ref.p1, "-"))
-    profile = smooth[sel].max(axis=0)
+    with warnings.catch_warnings():  # probes dry over the whole window stay NaN
+        warnings.simplefilter("ignore", RuntimeWarning)
+        profile = np.nanmax(smooth[sel], axis=0)
     goda_z = waves.goda_profile(z, ref, h)
-    wet = (z >= -h) & (z <= ref.eta_star)
+    wet = (z >= -h) & (z <= ref.eta_star) & np.isfinite(profile)
     rms = float(np.sqrt(np.mean((profile[wet] - goda_z[wet]) ** 2)))
     rep.metrics.append(Metric("RMS of (max wave pressure profile - Goda profile) / p1 over "
                               "the bed .. eta*", rms / ref.p1, "-"))
