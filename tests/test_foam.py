@@ -106,10 +106,10 @@ def test_paddle_table_is_the_derivative_of_eq6():
 def test_case_files(tmp_path):
     s = scene("seawall_regular")
     m = fc.build_case(s, tmp_path)
-    assert fc.max_time_step(s) == pytest.approx(0.04, rel=1e-6)  # T / 100 > 1 / probe_rate
+    assert fc.max_time_step(s) == pytest.approx(3.4 / 100, rel=1e-6)  # T / 100 > 1 / probe_rate
     assert fc.max_time_step(scene("dambreak_buchner")) == pytest.approx(1 / 500)
     ctrl = (tmp_path / "system/controlDict").read_text()
-    assert "maxDeltaT       0.04" in ctrl and "endTime         40;" in ctrl
+    assert "maxDeltaT       0.034" in ctrl and "endTime         40;" in ctrl
     probes = re.search(r"wallProbes.*?probeLocations\s*\((.*?)\n\s*\);", ctrl, re.S).group(1)
     pts = np.array([[float(v) for v in t.split()] for t in re.findall(r"\(([^()]+)\)", probes)])
     # the wall faces (0.1 m cells = the probe spacing: the faces are the SPH probes)
@@ -271,11 +271,14 @@ def test_wall_time_parsers(tmp_path):
                                          "7694 atoms\n\n99.1% CPU use with 2 MPI tasks x 1\n")
     assert fr.sph_wall_time(tmp_path) == {"loop_time_s": 408.799, "ranks": 2, "steps": 507693,
                                           "cpu_use_percent": 99.1}
-    (tmp_path / "log.interFoam").write_text("Time = 0.1\n\nExecutionTime = 1.5 s  ClockTime = 2 "
-                                            "s\n\nTime = 0.2\n\nExecutionTime = 2.5 s  "
-                                            "ClockTime = 4 s\n")
     (tmp_path / "foam.json").write_text('{"mesh": {"n_cells": 10}, "np": 1, '
                                         '"load_average_start": [1, 2, 3]}')
+    (tmp_path / "log.interFoam").write_text("Time = 0.1\nPhase-1 volume fraction = 0.25  Min(a"
+                                            "lpha.water) = 0\n\nExecutionTime = 1.5 s  ClockT"
+                                            "ime = 2 s\n\nTime = 0.2\nPhase-1 volume fracti"
+                                            "on = 0.26  Min\nExecutionTime = 2.5 s  ClockTime"
+                                            " = 4 s\n")
+    assert fr.vof_volume_change(tmp_path) == pytest.approx(0.04)
     v = fr.vof_wall_time(tmp_path)
     assert v["steps"] == 2 and v["execution_time_s"] == 2.5 and v["clock_time_s"] == 4.0
 

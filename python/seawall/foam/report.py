@@ -116,6 +116,16 @@ def vof_wall_time(run_dir: Path) -> dict:
     return out
 
 
+def vof_volume_change(run_dir: Path) -> float:
+    """Relative change of the water volume over an interFoam run (its log's 'Phase-1 volume
+    fraction', first and last step) [-]; the SPH particle count is fixed."""
+    text = (Path(run_dir) / "log.interFoam").read_text(errors="replace")
+    frac = re.findall(r"^Phase-1 volume fraction = ([0-9.eE+-]+)", text, re.M)
+    if len(frac) < 2:
+        return float("nan")
+    return float(frac[-1]) / float(frac[0]) - 1.0
+
+
 def cpu_seconds(sph: dict, vof: dict) -> tuple[float, float]:
     """Core-seconds of both codes: LAMMPS loop time x ranks x CPU use; interFoam's execution
     (CPU) time x ranks."""
@@ -337,6 +347,9 @@ def compare(scene: Scene, sph_h5: Path, vof_h5: Path, figdir: Path) -> Compariso
     m["peak of the 1 s mean wall force, VOF"] = float(np.nanmax(smooth["VOF"])) / 1e3
     u["peak of the 1 s mean wall force, SPH Shepard"] = u["peak of the 1 s mean wall force, VOF"] \
         = "kN/m"
+    if (Path(vof_h5).parent / "log.interFoam").is_file():
+        m["water volume change over the VOF run"] = 100 * vof_volume_change(Path(vof_h5).parent)
+        u["water volume change over the VOF run"] = "%"
     hydro_force = 0.5 * scene.fluid.rho0 * scene.fluid.g * scene.geometry.ds ** 2
     m["hydrostatic wall force rho g ds^2 / 2"] = hydro_force / 1e3
     u["hydrostatic wall force rho g ds^2 / 2"] = "kN/m"
