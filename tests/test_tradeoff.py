@@ -80,20 +80,23 @@ def test_order_table_uses_the_base_scheme_levels_only():
 # ---- presets -----------------------------------------------------------------------------
 
 def test_choose_presets_from_the_front():
-    rows = [row(H=20, cpu=1, err_front=0.12), row(H=20, h=1.6, cpu=1.5, err_front=0.08),
-            row(H=40, cpu=8, err_front=0.045), row(H=40, kernel="cubic", cpu=9, err_front=0.05),
-            row(H=80, cpu=60, err_front=0.02), row(H=160, cpu=400, err_front=0.021),
-            row(H=40, cfl=0.2, cpu=4, err_front=0.01),        # outside PRESET_LIMITS
-            row(H=80, cpu=1, status="speed", err_front=0.001)]  # a guard stop
+    e = "err_front_self"
+    rows = [row(H=20, cpu=1, **{e: 0.12}), row(H=20, h=1.6, cpu=1.5, **{e: 0.08}),
+            row(H=40, cpu=8, **{e: 0.045}), row(H=40, kernel="cubic", cpu=9, **{e: 0.05}),
+            row(H=80, cpu=60, **{e: 0.02}), row(H=120, cpu=400, **{e: 0.021}),
+            row(H=40, cfl=0.2, cpu=4, **{e: 0.01}),          # outside PRESET_LIMITS
+            row(H=80, cpu=1, status="speed", **{e: 0.001}),  # a guard stop
+            row(H=160, cpu=900, err_front=0.001)]  # the reference: no self error, no preset
     p = T.choose_presets(rows)
     assert (p["draft"].H_over_dx, p["draft"].h_over_dx) == (20, 1.6)
     assert (p["standard"].H_over_dx, p["standard"].kernel) == (40, "lucy")
-    assert p["fine"].H_over_dx == 80  # 160 costs more for no gain: off the front
+    assert p["fine"].H_over_dx == 80  # 120 costs more for no gain: off the front
 
 
 def test_choose_presets_needs_a_candidate():
     with pytest.raises(ValueError, match="no stable surge-front point"):
-        T.choose_presets([row(case="p1", err_p1_rise=0.1), row(status="speed")])
+        T.choose_presets([row(case="p1", err_p1_rise=0.1), row(status="speed"),
+                          row(err_front=0.02)])  # no err_front_self: not a candidate
 
 
 # ---- seawall self-convergence ------------------------------------------------------------
@@ -125,8 +128,9 @@ def test_csv_round_trip_and_missing_columns(tmp_path):
 
 
 def test_render_writes_table_and_plot(tmp_path):
-    rows = [row(H=H, kernel=k, cpu=H ** 2 / 100, err_front=4.0 / H) for H in (20, 40, 80)
-            for k in T.KERNELS]
+    rows = [row(H=H, kernel=k, cpu=H ** 2 / 100, err_front=0.05,
+                front_Z=";".join(f"{z * (1 + 2 / H):.7g}" for z in (1.2, 2.0, 3.0)))
+            for H in (20, 40, 80, 160) for k in T.KERNELS]
     rows += [row("p1", 40, err_p1_rise=0.1, err_p1_plateau=0.2),
              row("hydrostatic", 40, err_hydro=0.3), row(H=40, cfl=0.2, status="speed"),
              row("seawall", 20, seawall_force_peak=900.0, seawall_force_mean=600.0),
@@ -134,7 +138,8 @@ def test_render_writes_table_and_plot(tmp_path):
     csv_path = T.write_csv(rows, tmp_path / "tradeoff.csv")
     md, png = T.render(csv_path, "a note")
     text = md.read_text()
-    assert "a note" in text and "| draft | 40 |" in text and "| standard | 80 |" in text
+    assert "a note" in text and "| draft | 20 |" in text and "| standard | 40 |" in text
+    assert "| fine | 80 |" in text and "Richardson on Z(T)" in text
     assert "**speed** at" in text and "| reference |" in text
     assert png.stat().st_size > 20000
     assert T.read_csv(csv_path)[-2].err_seawall_peak == pytest.approx(0.1)
@@ -185,8 +190,56 @@ def test_quick_sweep_runs_and_the_front_error_falls_with_dx(tmp_path):
     assert len(recs) == 2 and all(r["status"] == "ok" for r in recs)
     coarse, fine = sorted(rows, key=lambda r: r.H_over_dx)
     assert fine.err_front < coarse.err_front < 0.2
+    assert 0 < coarse.err_front_self < 0.2 and math.isnan(fine.err_front_self)  # vs the finest
     assert fine.particles > 2.5 * coarse.particles and fine.steps > 1.9 * coarse.steps
     for r in rows:
         assert r.cpu_time_s > 0 and r.particle_steps_per_s > 0 and r.maxrss_mb > 10
         assert r.lammps_mem_mb > 0 and r.cost_per_sim_s_per_10k > 0
     assert "## Convergence order" in paths[1].read_text()
+
+
+def test_cli_bench_tradeoff_passes_size_and_directories(monkeypatch, tmp_path, capsys):
+    from seawall.cli import main
+
+    seen = {}
+
+    def fake(size, out, results, workers):
+        seen.update(size=size, out=out, results=results, workers=workers)
+        return [tmp_path / "tradeoff.csv"], [row(H=20, err_front=0.07)]
+
+    monkeypatch.setattr(T, "tradeoff", fake)
+    assert main(["bench", "tradeoff", "--size", "quick", "--out", str(tmp_path),
+                 "--workers", "1"]) == 0
+    assert seen == {"size": "quick", "out": str(tmp_path), "results": str(tmp_path),
+                    "workers": 1}
+    out = capsys.readouterr().out
+    assert "front" in out and "0.07" in out and "tradeoff.csv" in out
+    assert main(["bench", "tradeoff"]) == 0 and seen["results"] == "results"
+
+
+def test_richardson_order_of_a_known_sequence():
+    x = np.linspace(0, 1, 7)
+    exact = np.sin(x)
+    sols = [exact + 0.3 * h ** 1.7 * (1 + x) for h in (0.1, 0.05, 0.025)]
+    assert T.richardson_order(*sols) == pytest.approx(1.7)
+    with pytest.raises(ValueError, match="distinct"):
+        T.richardson_order(exact, exact, exact)
+
+
+def test_front_self_errors_and_richardson_in_the_order_table():
+    z_exact = np.array([1.2, 1.8, 2.5, 3.1])
+
+    def curve(H):
+        return ";".join(f"{z:.7g}" for z in z_exact * (1 + 8.0 / H ** 2))
+
+    rows = [row(H=H, err_front=0.05, front_Z=curve(H)) for H in (20, 40, 80, 160)]
+    T.front_self_errors(rows)
+    assert math.isnan(rows[-1].err_front_self)  # the reference
+    want = np.mean((8 / 20 ** 2 - 8 / 160 ** 2) / (1 + 8 / 160 ** 2))
+    assert rows[0].err_front_self == pytest.approx(want, rel=1e-5)
+    table = T.order_table(rows)
+    rich = [o for o in table if o["metric"] == "Richardson on Z(T)"]
+    assert [o["levels"] for o in rich] == [[20, 40, 80], [40, 80, 160]]
+    assert all(o["order"] == pytest.approx(2.0, abs=0.01) for o in rich)
+    (against_exp,) = [o for o in table if o["metric"] == "err_front"]
+    assert against_exp["order"] == pytest.approx(0.0, abs=1e-9)  # constant: no convergence

@@ -4,7 +4,8 @@ Sweeps the resolution (depth / dx, the "H/dx" levels, and h/dx), the kernel (Luc
 spline), the CFL number and the Mach number on four cases and measures, for every point, the
 error against a reference and the cost (CPU time, wall time, particle-steps/s, memory):
 
-  front        dam break, surge front vs Martin & Moyce (1952): mean |Z - Z_exp| / Z_exp, T <= 3
+  front        dam break, surge front vs Martin & Moyce (1952): mean |Z - Z_exp| / Z_exp, T <= 3;
+               and against the finest run of the same kernel (the discretisation error)
   p1           dam break, wall pressure P1 vs Buchner (2002): first-rise time error and the
                plateau (3 <= t sqrt(g/H) <= 5) mean error, Shepard estimator on the wall face
   hydrostatic  tank at rest: max |p - rho g (H - z)| / rho g H on the wall (z <= H - 2h),
@@ -15,16 +16,17 @@ error against a reference and the cost (CPU time, wall time, particle-steps/s, m
                of the horizontal wall force
 
 The metrics are validation.py's (its front_position, first_rise, data_rows and the same
-windows); the cost is the LAMMPS wall time of a 1-rank run, particle-steps/s from LAMMPS'
-"Loop time" line, and the memory peak as the max RSS of the LAMMPS process
+windows); the cost is the CPU time of the 1-rank LAMMPS run (getrusage; steadier than the
+wall time on a shared machine, both are kept), particle-steps/s from LAMMPS' "Loop time"
+line, and the memory peak as the max RSS of the LAMMPS process
 (getrusage(RUSAGE_CHILDREN) in a fresh Python process per point, so runs do not mask each
 other), with LAMMPS' own "Per MPI rank memory allocation" max beside it. A run stopped by the
 run guard (fix sph/guard) is a data point: its status is the guard's cause.
 
 Output (results_dir): tradeoff.csv (one row per point), tradeoff.md (tables, convergence
-orders, presets) and tradeoff.png (error vs CPU time per case, the Pareto front marked, the presets
-labelled). The presets draft / standard / fine are picked from the Pareto front of the
-surge-front case by :func:`choose_presets`; python/seawall/presets.py holds the chosen numbers
+orders, presets) and tradeoff.png (error vs CPU time per metric, the Pareto front marked,
+the presets labelled). The presets draft / standard / fine are picked from the Pareto front
+of the surge front's discretisation error by :func:`choose_presets`; python/seawall/presets.py holds the chosen numbers
 (tests/test_presets.py checks them against results/tradeoff.csv).
 """
 
@@ -65,13 +67,18 @@ KERNELS = ("lucy", "cubic")
 # presets are chosen among points inside these limits: the paper scene's spray reaches Mach
 # 0.25 at Mach 0.1 and CFL 0.2 fills it with noise the guard does not catch (results/envelope)
 PRESET_LIMITS = {"cfl": 0.1, "mach": 0.1}
-# the preset rules on the surge-front Pareto front: draft, the cheapest point within 2x the
-# validation target (5 %); standard, the cheapest within it; fine, the most accurate point
+# the preset rules on the surge-front Pareto front of PRESET_METRIC: draft, the cheapest
+# point within 10 %; standard, the cheapest within 5 % (the validation target); fine, the
+# most accurate point. The metric is the discretisation error (the front against the finest
+# run of its kernel): against Martin & Moyce the finer runs lead the experiment by ~7 %, so
+# the coarse runs' smaller experimental error is numerical damping, not accuracy
+PRESET_METRIC = "err_front_self"
 PRESET_RULES = {"draft": 0.10, "standard": 0.05, "fine": None}
 PRIMARY = {"front": "err_front", "p1": "err_p1_rise", "hydrostatic": "err_hydro",
            "seawall": "err_seawall_peak"}
 ERROR_LABELS = {
     "err_front": "front: mean |Z - Z_exp| / Z_exp (Martin & Moyce)",
+    "err_front_self": "front: mean |Z - Z_finest| / Z_finest (same kernel)",
     "err_p1_rise": "P1: first-rise time error (Buchner)",
     "err_p1_plateau": "P1: plateau mean error (Buchner)",
     "err_hydro": "hydrostatic: max wall-pressure error / rho g H",
@@ -133,6 +140,8 @@ class Row:
     seawall_force_mean: float = math.nan   # N/m
     err_seawall_peak: float = math.nan
     err_seawall_mean: float = math.nan
+    err_front_self: float = math.nan       # front vs the finest run of the same kernel
+    front_Z: str = ""                      # Z = x_front / a at the reference T <= 3, ";"-joined
 
     @property
     def cost(self) -> float:
@@ -157,8 +166,9 @@ CSV_COLUMNS = [f.name for f in fields(Row)]
 
 def sweep_points(size: str = "full") -> list[Point]:
     """The points of a sweep size. quick: two dx levels of the front (H/dx = 20, 40; ~10 CPU
-    s), for the test suite; full: the study (about 40 min on 2 cores; the H/dx = 160 level only where it
-    decides the front's finest point: the 160 dam break P1 would be 51k particles, ~30 core-min)."""
+    s), for the test suite; full: the study (~1300 CPU s: about 12 min on 2 idle cores).
+    The finest levels only where they are cheap or decide the presets: H/dx = 160 for the
+    front at h/dx 1.3 (12.8k particles)."""
     if size == "quick":
         return [Point("front", H) for H in (20, 40)]
     if size != "full":
@@ -168,20 +178,21 @@ def sweep_points(size: str = "full") -> list[Point]:
         # front: the dx x h/dx grid, H/dx = 160 at the default h/dx
         pts += [Point("front", H, h, k) for H in (20, 40, 80) for h in (1.0, 1.3, 1.6)]
         pts.append(Point("front", 160, 1.3, k))
-        # front: CFL and Mach at two dx levels
-        for H in (40, 80):
-            pts += [Point("front", H, kernel=k, cfl=c) for c in (0.05, 0.2)]
-            pts += [Point("front", H, kernel=k, mach=m) for m in (0.05, 0.2)]
-        # P1: dx levels; h/dx, CFL, Mach at H/dx = 40
-        pts += [Point("p1", H, kernel=k) for H in (20, 40, 80)]
-        # (no h/dx = 1.0: the reducer's wet threshold needs h >= 1.08 dx (Lucy), 1.15 (cubic))
+        # front: CFL and Mach at H/dx = 40; CFL 0.2 at 80 too (stability at a finer dx)
+        pts += [Point("front", 40, kernel=k, cfl=c) for c in (0.05, 0.2)]
+        pts += [Point("front", 40, kernel=k, mach=m) for m in (0.05, 0.2)]
+        pts.append(Point("front", 80, kernel=k, cfl=0.2))
+        # P1: two dx levels (H/dx = 80 is 12.8k particles, 4-5 CPU min per kernel; 160 is
+        # 51k, ~30), h/dx and Mach (acoustic noise) at H/dx = 40. No h/dx = 1.0: the
+        # reducer's wet threshold needs h >= 1.08 dx (Lucy), 1.15 dx (cubic)
+        pts += [Point("p1", H, kernel=k) for H in (20, 40)]
         pts.append(Point("p1", 40, 1.6, k))
         pts += [Point("p1", 40, kernel=k, mach=m) for m in (0.05, 0.2)]
-        pts.append(Point("p1", 40, kernel=k, cfl=0.05))
-        # hydrostatic and seawall: dx levels
-        pts += [Point("hydrostatic", H, kernel=k) for H in (20, 40, 80)]
-        pts += [Point("seawall", H, kernel=k) for H in (10, 20, 30)]
-    pts.append(Point("seawall", 40))  # the seawall reference (finest Lucy run)
+        # hydrostatic and seawall: dx levels (hydrostatic 80 would be 16k particles, 8 CPU
+        # min per kernel, for an error the LJ walls' near-wall layering dominates)
+        pts += [Point("hydrostatic", H, kernel=k) for H in (10, 20, 40)]
+        pts += [Point("seawall", H, kernel=k) for H in (10, 20)]
+    pts.append(Point("seawall", 30))  # the seawall reference (finest Lucy run)
     return pts
 
 
@@ -281,6 +292,11 @@ def _front(row: Row, run_dir: Path, scene: Scene) -> None:
     ref = ref[ref[:, 0] <= min(3.0, T[-1])]  # a shorter run: only the times it reached
     Z = np.interp(ref[:, 0], T, x / a)
     row.err_front = float(np.mean(np.abs(Z - ref[:, 1]) / ref[:, 1]))
+    row.front_Z = ";".join(f"{z:.7g}" for z in Z)
+
+
+def front_curve(row: Row) -> np.ndarray:
+    return np.array([float(z) for z in row.front_Z.split(";")]) if row.front_Z else np.array([])
 
 
 def _wall_results(run_dir: Path):
@@ -347,9 +363,29 @@ def seawall_self_errors(rows: list[Row]) -> None:
             r.err_seawall_mean = abs(r.seawall_force_mean / ref.seawall_force_mean - 1.0)
 
 
-def reference_row(rows: list[Row]) -> Row | None:
-    cands = [r for r in rows if r.case == "seawall" and r.ok and _is_base(r, "lucy")]
+def front_self_errors(rows: list[Row]) -> None:
+    """err_front_self of every front row: mean |Z - Z_ref| / Z_ref at the reference times,
+    Z_ref the finest stable front row of the same kernel at the base scheme. Against the
+    experiment the error need not vanish as dx -> 0 (the experiment is not the inviscid 2D
+    model); against the finest run it measures the discretisation alone."""
+    for kernel in KERNELS:
+        ref = _finest(rows, "front", kernel, need=lambda r: r.front_Z != "")
+        if ref is None:
+            continue
+        z_ref = front_curve(ref)
+        for r in rows:
+            z = front_curve(r) if r.case == "front" and r.kernel == kernel and r.ok else None
+            if r is not ref and z is not None and z.shape == z_ref.shape:
+                r.err_front_self = float(np.mean(np.abs(z - z_ref) / z_ref))
+
+
+def _finest(rows: list[Row], case: str, kernel: str, need=lambda r: True) -> Row | None:
+    cands = [r for r in rows if r.case == case and r.ok and _is_base(r, kernel) and need(r)]
     return max(cands, key=lambda r: r.H_over_dx) if cands else None
+
+
+def reference_row(rows: list[Row]) -> Row | None:
+    return _finest(rows, "seawall", "lucy")
 
 
 def _is_base(r, kernel: str) -> bool:
@@ -387,10 +423,21 @@ def convergence_order(dx, error) -> tuple[float, float]:
     return float(p), float(math.exp(logc))
 
 
+def richardson_order(coarse, mid, fine, ratio: float = 2.0) -> float:
+    """Observed order from three solutions at dx, dx/ratio, dx/ratio^2 (arrays on the same
+    points): p = log(|f_c - f_m| / |f_m - f_f|) / log(ratio), |.| the mean absolute value."""
+    c, m, f = (np.asarray(v, dtype=float) for v in (coarse, mid, fine))
+    d1, d2 = float(np.mean(np.abs(c - m))), float(np.mean(np.abs(m - f)))
+    if not (d1 > 0 and d2 > 0):
+        raise ValueError(f"richardson_order needs distinct solutions, got differences {d1}, {d2}")
+    return math.log(d1 / d2) / math.log(ratio)
+
+
 def order_table(rows: list[Row]) -> list[dict]:
-    """The fitted order per case, metric and kernel over the dx levels at the base scheme."""
+    """The fitted order per case, metric and kernel over the dx levels at the base scheme,
+    and the Richardson order of the front curve Z(T) from its three finest levels."""
     out = []
-    metrics = {"front": ["err_front"], "p1": ["err_p1_rise", "err_p1_plateau"],
+    metrics = {"front": ["err_front", "err_front_self"], "p1": ["err_p1_rise", "err_p1_plateau"],
                "hydrostatic": ["err_hydro"], "seawall": ["err_seawall_peak", "err_seawall_mean"]}
     for case, names in metrics.items():
         for kernel in KERNELS:
@@ -405,27 +452,39 @@ def order_table(rows: list[Row]) -> list[dict]:
                             "levels": [round(r.H_over_dx) for r in sel
                                        if np.isfinite(r.error(m))],
                             "errors": [e for _, e in pts]})
+    for kernel in KERNELS:
+        sel = {r.H_over_dx: r for r in rows if r.case == "front" and r.ok and r.front_Z
+               and _is_base(r, kernel)}
+        levels = sorted(sel)
+        for H in levels[:-2]:
+            trio = [sel[H], sel.get(2 * H), sel.get(4 * H)]
+            if all(trio) and len({len(front_curve(r)) for r in trio}) == 1:
+                p = richardson_order(*(front_curve(r) for r in trio))
+                out.append({"case": "front", "metric": "Richardson on Z(T)", "kernel": kernel,
+                            "order": p, "levels": [round(r.H_over_dx) for r in trio],
+                            "errors": []})
     return out
 
 
 def preset_candidates(rows: list[Row]) -> list[Row]:
-    return [r for r in rows if r.case == "front" and r.ok and np.isfinite(r.err_front)
+    return [r for r in rows if r.case == "front" and r.ok and np.isfinite(r.error(PRESET_METRIC))
             and r.cfl <= PRESET_LIMITS["cfl"] and r.mach <= PRESET_LIMITS["mach"]]
 
 
 def choose_presets(rows: list[Row]) -> dict[str, Row]:
-    """draft / standard / fine from the Pareto front (err_front vs CPU time, Row.cost) of the
-    surge-front points within PRESET_LIMITS: the cheapest front point with err_front <=
+    """draft / standard / fine from the Pareto front (PRESET_METRIC vs CPU time, Row.cost) of
+    the surge-front points within PRESET_LIMITS: the cheapest front point with an error <=
     PRESET_RULES[name], or the most accurate one (rule None, or no point meets the rule)."""
     cands = preset_candidates(rows)
     if not cands:
         raise ValueError("no stable surge-front point within PRESET_LIMITS to choose presets from")
-    mask = pareto_front([r.cost for r in cands], [r.err_front for r in cands])
+    err = [r.error(PRESET_METRIC) for r in cands]
+    mask = pareto_front([r.cost for r in cands], err)
     front = sorted((r for r, m in zip(cands, mask) if m), key=lambda r: r.cost)
-    best = min(front, key=lambda r: r.err_front)
+    best = min(front, key=lambda r: r.error(PRESET_METRIC))
     out = {}
     for name, limit in PRESET_RULES.items():
-        ok = [r for r in front if limit is not None and r.err_front <= limit]
+        ok = [r for r in front if limit is not None and r.error(PRESET_METRIC) <= limit]
         out[name] = ok[0] if ok else best
     return out
 
@@ -476,29 +535,31 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
               " (user + system, getrusage) of the 1-rank LAMMPS run, the Pareto axis: on a shared"
               " machine it is steadier than the wall time, which is listed too; *cost/sim-s/10k*"
               " = CPU seconds per simulated second per 10,000 particles; *particle-steps/s* ="
-              " atoms x steps / LAMMPS loop time (wall); *RSS* = max resident memory of the LAMMPS process"
-              " (getrusage RUSAGE_CHILDREN in a fresh process per run), *LAMMPS mem* = its own"
+              " atoms x steps / LAMMPS loop time (wall); *RSS* = max resident memory of the"
+              " LAMMPS process (getrusage RUSAGE_CHILDREN in a fresh process per run), *LAMMPS mem* = its own"
               " 'Per MPI rank memory allocation' max. H = still-water depth (geometry.ds), so"
               " dx = H / (H/dx). A status other than ok is the run guard's stop cause.", ""]
     if presets:
         lines += ["## Presets (python/seawall/presets.py)", "",
-                  "Chosen from the Pareto front of the surge-front case (error vs CPU time) "
+                  "Chosen from the Pareto front of the surge-front case (the discretisation "
+                  "error, the front against the finest run of its kernel, vs CPU time) "
                   f"among points with CFL <= {PRESET_LIMITS['cfl']} and Mach <= "
                   f"{PRESET_LIMITS['mach']}: draft = the cheapest front point with error <= "
                   f"{100 * PRESET_RULES['draft']:g} %, standard = the cheapest with <= "
                   f"{100 * PRESET_RULES['standard']:g} %, fine = the most accurate. "
                   "Errors at the preset's scheme and H/dx in the other cases are listed where "
                   "measured.", "",
-                  "| preset | H/dx | h/dx | kernel | CFL | Mach | front error | P1 rise / plateau "
-                  "error | hydrostatic error | cost/sim-s/10k [core-s] | particle-steps/s |",
-                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+                  "| preset | H/dx | h/dx | kernel | CFL | Mach | front error vs finest | front "
+                  "error vs experiment | P1 rise / plateau error | hydrostatic error | "
+                  "cost/sim-s/10k [CPU s] | particle-steps/s |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for name, r in presets.items():
             same = [o for o in rows if o.ok and o.H_over_dx == r.H_over_dx and
                     (o.h_over_dx, o.kernel, o.cfl, o.mach) == (r.h_over_dx, r.kernel, r.cfl, r.mach)]
             p1 = next((o for o in same if o.case == "p1"), None)
             hy = next((o for o in same if o.case == "hydrostatic"), None)
             lines.append(f"| {name} | {r.H_over_dx:g} | {r.h_over_dx:g} | {r.kernel} | {r.cfl:g}"
-                         f" | {r.mach:g} | {_pct(r.err_front)} | "
+                         f" | {r.mach:g} | {_pct(r.err_front_self)} | {_pct(r.err_front)} | "
                          + (f"{_pct(p1.err_p1_rise)} / {_pct(p1.err_p1_plateau)}" if p1 else "-")
                          + f" | {_pct(hy.err_hydro) if hy else '-'} | "
                          f"{r.cost_per_sim_s_per_10k:.4g} | {r.particle_steps_per_s:.3g} |")
@@ -508,15 +569,19 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
         lines += ["## Convergence order", "",
                   "Least-squares slope of log(error) vs log(dx) over the dx levels at h/dx = "
                   f"{BASE['h_over_dx']}, CFL {BASE['cfl']}, Mach {BASE['mach']} "
-                  "(`tradeoff.convergence_order`); error ~ dx^order.", "",
+                  "(`tradeoff.convergence_order`); error ~ dx^order. `err_front_self` is the "
+                  "front against the finest run of the same kernel (H/dx = 160; discretisation "
+                  "error alone); *Richardson on Z(T)* is the order from three levels at dx ratio "
+                  "2 (`tradeoff.richardson_order`). A small or negative order against an "
+                  "experiment means the error is no longer the discretisation's.", "",
                   "| case | metric | kernel | H/dx levels | errors | order |",
                   "| --- | --- | --- | --- | --- | --- |"]
         for o in orders:
             lines.append(f"| {o['case']} | {o['metric']} | {o['kernel']} | "
                          f"{', '.join(map(str, o['levels']))} | "
-                         f"{', '.join(_pct(e) for e in o['errors'])} | {o['order']:.2f} |")
+                         f"{', '.join(_pct(e) for e in o['errors']) or '-'} | {o['order']:.2f} |")
         lines.append("")
-    heads = {"front": ["front error"], "p1": ["rise error", "plateau error", "rise (eq. 8)",
+    heads = {"front": ["error vs experiment", "error vs finest"], "p1": ["rise error", "plateau error", "rise (eq. 8)",
                                               "plateau (eq. 8)"],
              "hydrostatic": ["Shepard error", "eq. 8 error"],
              "seawall": ["peak force [N/m]", "mean force [N/m]", "peak error", "mean error"]}
@@ -529,7 +594,7 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
                   "cost/sim-s/10k | RSS [MB] | LAMMPS mem [MB] |",
                   "|" + " --- |" * (15 + len(heads[case]) - 1)]
         for r in sel:
-            vals = {"front": [_pct(r.err_front)],
+            vals = {"front": [_pct(r.err_front), _pct(r.err_front_self)],
                     "p1": [_pct(r.err_p1_rise), _pct(r.err_p1_plateau),
                            _pct(r.err_p1_rise_alpha), _pct(r.err_p1_plateau_alpha)],
                     "hydrostatic": [_pct(r.err_hydro), _pct(r.err_hydro_alpha)],
@@ -583,12 +648,12 @@ def plot_tradeoff(rows: list[Row], path: Path, presets: dict[str, Row] | None = 
             if stopped:
                 ax.scatter([max(r.cost, 1e-3) for r in stopped], [top] * len(stopped),
                            marker="x", color="m", label="guard stop")
-        if presets and m == "err_front":
+        if presets and m == PRESET_METRIC:
             names: dict[int, list[str]] = {}
             for name, r in presets.items():  # presets on the same point share one label
                 names.setdefault(id(r), []).append(name)
             for r in {id(r): r for r in presets.values()}.values():
-                ax.annotate(", ".join(names[id(r)]), (r.cost, r.err_front), fontsize=8,
+                ax.annotate(", ".join(names[id(r)]), (r.cost, r.error(m)), fontsize=8,
                             color="g", xytext=(-12, -14), textcoords="offset points",
                             weight="bold")
         xs = [r.cost for r in sel if np.isfinite(r.cost) and r.cost > 0]
@@ -614,8 +679,9 @@ def plot_tradeoff(rows: list[Row], path: Path, presets: dict[str, Row] | None = 
     for ax in spare:
         ax.axis("off")
     spare[0].legend(handles=handles, fontsize=8, loc="center")
-    fig.suptitle("Speed-accuracy trade (marker size ~ H/dx); presets from the front panel's "
-                 "measured front (results/tradeoff.md)", fontsize=9)
+    fig.suptitle("Speed-accuracy trade (marker size ~ H/dx); the presets (green) are points "
+                 "of the measured front of the 'vs finest' panel (results/tradeoff.md)",
+                 fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -623,7 +689,7 @@ def plot_tradeoff(rows: list[Row], path: Path, presets: dict[str, Row] | None = 
 
 
 def _case_of(metric: str) -> str:
-    return {"err_front": "front", "err_p1_rise": "p1", "err_p1_plateau": "p1",
+    return {"err_front": "front", "err_front_self": "front", "err_p1_rise": "p1", "err_p1_plateau": "p1",
             "err_hydro": "hydrostatic", "err_seawall_peak": "seawall"}[metric]
 
 
@@ -642,12 +708,19 @@ def _run_isolated(p: Point, out_dir: Path) -> Row:
     return Row(**json.loads((Path(out_dir) / p.label / ROW_JSON).read_text()))
 
 
-def run_points(points: list[Point], out_dir: Path, workers: int = 2) -> list[Row]:
+def run_points(points: list[Point], out_dir: Path, workers: int = 2,
+               reuse: bool = False) -> list[Row]:
     """Every point in its own process, `workers` at once, the most expensive first so the
-    pool ends together."""
-    order = sorted(points, key=_estimated_cost, reverse=True)
+    pool ends together. reuse: a point whose run directory holds a finished row (an
+    interrupted sweep) is read, not run again."""
+    rows: dict[Point, Row] = {}
+    for p in points:
+        done = Path(out_dir) / p.label / ROW_JSON
+        if reuse and done.is_file():
+            rows[p] = Row(**json.loads(done.read_text()))
+    order = sorted((p for p in points if p not in rows), key=_estimated_cost, reverse=True)
     with ThreadPoolExecutor(max_workers=workers) as pool:
-        rows = dict(zip(order, pool.map(lambda p: _run_isolated(p, out_dir), order)))
+        rows.update(zip(order, pool.map(lambda p: _run_isolated(p, out_dir), order)))
     return [rows[p] for p in points]
 
 
@@ -659,8 +732,10 @@ def _estimated_cost(p: Point) -> float:
 
 def tradeoff(size: str = "full", out_dir: Path | str = "runs/tradeoff",
              results_dir: Path | str | None = None, workers: int = 2,
-             points: list[Point] | None = None) -> tuple[list[Path], list[Row]]:
-    """Run the sweep, write tradeoff.{csv,md,png} into results_dir (default out_dir)."""
+             points: list[Point] | None = None,
+             reuse: bool = False) -> tuple[list[Path], list[Row]]:
+    """Run the sweep, write tradeoff.{csv,md,png} into results_dir (default out_dir);
+    reuse: keep the finished points of an interrupted sweep in out_dir (run_points)."""
     out_dir = Path(out_dir)
     results_dir = Path(results_dir) if results_dir is not None else out_dir
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -668,7 +743,10 @@ def tradeoff(size: str = "full", out_dir: Path | str = "runs/tradeoff",
     points = sweep_points(size) if points is None else points
     load = os.getloadavg()[0]
     start = time.perf_counter()
-    rows = run_points(points, out_dir, workers)
+    rows = run_points(points, out_dir, workers, reuse)
+    for p, r in zip(points, rows):  # rows of an older sweep lack the front curve
+        if r.case == "front" and r.ok and not r.front_Z:
+            _front(r, out_dir / p.label, point_scene(p))
     note = (f"Measured with {workers} runs at once (1 rank each) on a machine shared with "
             f"other jobs (1-min load average {load:.2f} at the start, "
             f"{os.getloadavg()[0]:.2f} at the end); the sweep took "
@@ -683,6 +761,7 @@ def render(csv_path: Path | str, note: str = "") -> list[Path]:
     csv_path = Path(csv_path)
     rows = read_csv(csv_path)
     seawall_self_errors(rows)
+    front_self_errors(rows)
     write_csv(rows, csv_path)
     try:
         presets = choose_presets(rows)
