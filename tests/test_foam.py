@@ -109,7 +109,8 @@ def test_case_files(tmp_path):
     assert fc.max_time_step(s) == pytest.approx(3.4 / 100, rel=1e-6)  # T / 100 > 1 / probe_rate
     assert fc.max_time_step(scene("dambreak_buchner")) == pytest.approx(1 / 500)
     ctrl = (tmp_path / "system/controlDict").read_text()
-    assert "maxDeltaT       0.034" in ctrl and "endTime         40;" in ctrl
+    assert float(re.search(r"maxDeltaT\s+([0-9.e-]+);", ctrl).group(1)) == pytest.approx(0.034)
+    assert "endTime         40;" in ctrl
     probes = re.search(r"wallProbes.*?probeLocations\s*\((.*?)\n\s*\);", ctrl, re.S).group(1)
     pts = np.array([[float(v) for v in t.split()] for t in re.findall(r"\(([^()]+)\)", probes)])
     # the wall faces (0.1 m cells = the probe spacing: the faces are the SPH probes)
