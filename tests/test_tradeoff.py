@@ -243,3 +243,16 @@ def test_front_self_errors_and_richardson_in_the_order_table():
     assert all(o["order"] == pytest.approx(2.0, abs=0.01) for o in rich)
     (against_exp,) = [o for o in table if o["metric"] == "err_front"]
     assert against_exp["order"] == pytest.approx(0.0, abs=1e-9)  # constant: no convergence
+
+
+def test_a_dead_worker_is_an_error_row_and_the_sweep_goes_on(monkeypatch, tmp_path):
+    calls = []
+
+    def fake_spawn(cmd):
+        calls.append(cmd)
+        return -15  # killed, no row written
+
+    monkeypatch.setattr(T, "_spawn", fake_spawn)
+    rows = T.run_points([T.Point("front", 20), T.Point("front", 40)], tmp_path, workers=2)
+    assert len(calls) == 2 and [r.status for r in rows] == ["error", "error"]
+    assert rows[0].detail == "worker exited with code -15" and rows[1].H_over_dx == 40

@@ -166,7 +166,7 @@ CSV_COLUMNS = [f.name for f in fields(Row)]
 
 def sweep_points(size: str = "full") -> list[Point]:
     """The points of a sweep size. quick: two dx levels of the front (H/dx = 20, 40; ~10 CPU
-    s), for the test suite; full: the study (~1300 CPU s: about 12 min on 2 idle cores).
+    s), for the test suite; full: the study (~1000 CPU s: about 9 min on 2 idle cores).
     The finest levels only where they are cheap or decide the presets: H/dx = 160 for the
     front at h/dx 1.3 (12.8k particles)."""
     if size == "quick":
@@ -183,14 +183,13 @@ def sweep_points(size: str = "full") -> list[Point]:
         pts += [Point("front", 40, kernel=k, mach=m) for m in (0.05, 0.2)]
         pts.append(Point("front", 80, kernel=k, cfl=0.2))
         # P1: two dx levels (H/dx = 80 is 12.8k particles, 4-5 CPU min per kernel; 160 is
-        # 51k, ~30), h/dx and Mach (acoustic noise) at H/dx = 40. No h/dx = 1.0: the
-        # reducer's wet threshold needs h >= 1.08 dx (Lucy), 1.15 dx (cubic)
+        # 51k, ~30) and Mach 0.2 (acoustic noise) at H/dx = 40; h/dx, CFL and Mach 0.05
+        # (65-85 CPU s a P1 point at H/dx = 40) are swept on the cheaper front
         pts += [Point("p1", H, kernel=k) for H in (20, 40)]
-        pts.append(Point("p1", 40, 1.6, k))
-        pts += [Point("p1", 40, kernel=k, mach=m) for m in (0.05, 0.2)]
-        # hydrostatic and seawall: dx levels (hydrostatic 80 would be 16k particles, 8 CPU
-        # min per kernel, for an error the LJ walls' near-wall layering dominates)
-        pts += [Point("hydrostatic", H, kernel=k) for H in (10, 20, 40)]
+        pts.append(Point("p1", 40, kernel=k, mach=0.2))
+        # hydrostatic and seawall: dx levels (the hydrostatic error is the LJ walls'
+        # near-wall layering, not the resolution: H/dx = 40 would be 4k particles, 1 CPU min)
+        pts += [Point("hydrostatic", H, kernel=k) for H in (10, 20)]
         pts += [Point("seawall", H, kernel=k) for H in (10, 20)]
     pts.append(Point("seawall", 30))  # the seawall reference (finest Lucy run)
     return pts
@@ -700,12 +699,23 @@ def _case_of(metric: str) -> str:
 ROW_JSON = "tradeoff_row.json"
 
 
+def _spawn(cmd: list[str]) -> int:
+    return subprocess.run(cmd).returncode
+
+
 def _run_isolated(p: Point, out_dir: Path) -> Row:
     """run_point in a fresh Python process (`python -m seawall.tradeoff`): its
     RUSAGE_CHILDREN then holds this run's LAMMPS process alone."""
-    subprocess.run([sys.executable, "-m", "seawall.tradeoff", json.dumps(asdict(p)),
-                    str(out_dir)], check=True)
-    return Row(**json.loads((Path(out_dir) / p.label / ROW_JSON).read_text()))
+    rc = _spawn([sys.executable, "-m", "seawall.tradeoff", json.dumps(asdict(p)), str(out_dir)])
+    done = Path(out_dir) / p.label / ROW_JSON
+    if rc == 0 and done.is_file():
+        return Row(**json.loads(done.read_text()))
+    # a worker that died (killed, out of memory) is a data point too; the sweep goes on
+    scene, nan = point_scene(p), math.nan
+    return Row(p.case, p.H_over_dx, scene.resolution.dx, p.h_over_dx, p.kernel, p.cfl, p.mach,
+               scene.time.t_end, geometry.particle_counts(scene)["total"], "error", nan,
+               f"worker exited with code {rc}", nan, nan, 0, nan, nan, nan, nan,
+               nan, 0.0)
 
 
 def run_points(points: list[Point], out_dir: Path, workers: int = 2,
