@@ -222,9 +222,9 @@ def test_cli_foam_needs_a_scene_or_report(capsys):
 # the comparison metrics (synthetic results files)
 # ------------------------------------------------------------------------------------------
 
-def _synthetic(path, s, dp=0.0, deta=0.0):
+def _synthetic(path, s, dp=0.0, deta=0.0, t_end=40.0):
     z = geometry.probe_heights(s)
-    t = np.linspace(0.0, 40.0, 801)
+    t = np.linspace(0.0, t_end, int(20 * t_end) + 1)
     hyd = geometry.hydrostatic_pressure(s, z)
     p = np.tile(hyd, (t.size, 1)) + dp * (hyd > 0)
     valid = np.tile(hyd > 0, (t.size, 1))
@@ -237,7 +237,7 @@ def _synthetic(path, s, dp=0.0, deta=0.0):
             "force_alpha": f, "moment_shepard": f, "moment_alpha": f,
             "peak_pressure": hyd, "peak_time": np.zeros(nz), "peak_pressure_alpha": hyd,
             "peak_time_alpha": np.zeros(nz), "hydrostatic": hyd}
-    ts = np.arange(0.0, 40.5, 1.0)
+    ts = np.arange(0.0, t_end + 0.5, 1.0)
     xs = np.arange(s.geometry.x0 + 0.05, geometry.x_wall(s), 0.1)
     eta = geometry.y_swl(s) + 0.1 * np.sin(ts)[:, None] + deta + 0 * xs[None, :]
     surface = {"time": ts, "step": np.arange(ts.size), "x": xs, "eta": eta}
@@ -265,6 +265,19 @@ def test_compare_measures_known_offsets(tmp_path):
         span, rel=0.05)  # 1 kPa over the wet span
     assert m["RMS wall force SPH (Shepard) - VOF, 1 s means"] == pytest.approx(span, rel=0.05)
     assert all(Path(f).is_file() for f in c.figures)
+
+
+def test_compare_keeps_to_the_common_time_span(tmp_path):
+    s = scene("seawall_regular")
+    (tmp_path / "sph").mkdir()
+    (tmp_path / "vof").mkdir()
+    sph = _synthetic(tmp_path / "sph/results.h5", s, t_end=21.0)  # a run stopped at 21 s
+    vof = _synthetic(tmp_path / "vof/results.h5", s, dp=1000.0)
+    c = fr.compare(s, sph, vof, tmp_path / "figs")
+    assert "RMS p SPH (Shepard) - VOF, t = 20 s" in c.metrics
+    assert not any("t = 30 s" in k or "t = 40 s" in k for k in c.metrics)
+    assert "mean wall force 5-21 s, VOF" in c.metrics
+    assert any("overlap up to t = 21.00 s" in n for n in c.notes)
 
 
 def test_wall_time_parsers(tmp_path):

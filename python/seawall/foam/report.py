@@ -300,10 +300,15 @@ def compare(scene: Scene, sph_h5: Path, vof_h5: Path, figdir: Path) -> Compariso
             u[k] = "m"
         cmp_.notes.append(f"eta at {label}: {np.isfinite(es_c - ev_c).sum()} snapshots "
                           f"({common.min():.0f}-{common.max():.0f} s) where both are wet")
-    # wall pressure profiles
+    # wall pressure profiles at the paper's times that both runs reach
     hyd = np.asarray(vof["wall/hydrostatic"])
+    t_end = min(float(sph["wall/time"][-1]), float(vof["wall/time"][-1]))
+    times = [t for t in PAPER_TIMES if t <= t_end + 0.05]
+    if len(times) < len(PAPER_TIMES):
+        cmp_.notes.append(f"the runs overlap up to t = {t_end:.2f} s only: profiles at "
+                          f"{', '.join(f'{t:g}' for t in times)} s")
     profiles = {}
-    for t in PAPER_TIMES:
+    for t in times:
         for key, est in (("wall/pressure_shepard", "Shepard"), ("wall/pressure_alpha", "eq. 8")):
             _, ps = _profile(sph, t, key)
             _, pv = _profile(vof, t)
@@ -328,17 +333,19 @@ def compare(scene: Scene, sph_h5: Path, vof_h5: Path, figdir: Path) -> Compariso
     f_sa = np.asarray(sph["wall/force_alpha"])
     t_v, f_v = np.asarray(vof["wall/time"]), np.asarray(vof["wall/force_shepard"])
     for label, f, t in (("SPH Shepard", f_s, t_s), ("SPH eq. 8", f_sa, t_s), ("VOF", f_v, t_v)):
+        keep = t <= t_end + 1e-9  # the common time span
+        f, t = f[keep], t[keep]
         k = int(np.nanargmax(f))
         m[f"peak wall force, {label}"] = float(f[k]) / 1e3
         u[f"peak wall force, {label}"] = "kN/m"
         m[f"time of the peak wall force, {label}"] = float(t[k])
         u[f"time of the peak wall force, {label}"] = "s"
         late = (t >= 5.0) & np.isfinite(f)
-        m[f"mean wall force 5-40 s, {label}"] = float(f[late].mean()) / 1e3 if late.any() \
-            else float("nan")
-        u[f"mean wall force 5-40 s, {label}"] = "kN/m"
+        name = f"mean wall force 5-{t_end:.0f} s, {label}"
+        m[name] = float(f[late].mean()) / 1e3 if late.any() else float("nan")
+        u[name] = "kN/m"
     # the SPH force carries acoustic noise: also compare 1 s means
-    grid = np.arange(0.5, min(t_s[-1], t_v[-1]) - 0.5 + 1e-9, 0.5)
+    grid = np.arange(0.5, t_end - 0.5 + 1e-9, 0.5)
     smooth = {lab: np.array([np.nanmean(f[np.abs(t - g) <= 0.5 * MEAN_WINDOW]) for g in grid])
               for lab, f, t in (("SPH", f_s, t_s), ("VOF", f_v, t_v))}
     m["RMS wall force SPH (Shepard) - VOF, 1 s means"] = _rms(smooth["SPH"] - smooth["VOF"]) / 1e3
@@ -429,7 +436,8 @@ def _fig_surface(scene: Scene, sph_h5: Path, vof_h5: Path, path: Path) -> Path:
 
 
 def _fig_profiles(scene, profiles, hyd, z, path: Path) -> Path:
-    fig, axes = _fig(12, 4.4, n=len(profiles), sharey=True)
+    fig, axes = _fig(3 * len(profiles) + 0.5, 4.4, n=len(profiles), sharey=True)
+    axes = np.atleast_1d(axes)
     for ax, (t, (s_inst, s_mean, v_inst, v_mean)), letter in zip(axes, profiles.items(), "abcd"):
         ax.plot(s_inst[1] / 1e3, z, "-", c="0.6", lw=0.8, label="SPH Shepard, instant")
         ax.plot(s_mean[1] / 1e3, z, "r-", lw=1.3, label=f"SPH Shepard, {MEAN_WINDOW:g} s mean")
