@@ -403,10 +403,11 @@ def gauge_windows(scene: Scene) -> list[tuple[float, float]]:
             for x in scene.output.gauges]
 
 
-def flume(size: str, out_dir: Path) -> CaseReport:
-    scene = case_scene("flume", "flume_biesel", size)
+def flume(size: str, out_dir: Path, treatment: str = "lj") -> CaseReport:
+    scene = case_scene("flume", "flume_biesel", size).replace({"walls.treatment": treatment})
     p, g = scene.paddle, scene.geometry
-    run_dir, wall = _run(scene, out_dir / "flume")
+    tp = _tprefix(treatment)
+    run_dir, wall = _run(scene, out_dir / _tname("flume", treatment))
     res = read_results(reduce_run(run_dir))
     t, eta = np.asarray(res["gauges/time"]), np.asarray(res["gauges/eta"])
     depth = float(geometry.still_water_depth(scene, g.x0))
@@ -424,7 +425,7 @@ def flume(size: str, out_dir: Path) -> CaseReport:
         mean_h = float(np.mean(heights)) if waves_in else float("nan")
         err = mean_h / p.wave_height - 1.0
         target = "within 5 %" if n_l > 1.5 else ""
-        rep.metrics.append(Metric(f"H at {n_l:.2f} L (x = {x:g} m) / H_target - 1, mean of "
+        rep.metrics.append(Metric(f"{tp}H at {n_l:.2f} L (x = {x:g} m) / H_target - 1, mean of "
                                   f"{waves_in} waves in t = [{t0:.1f}, {t1:.1f}] s",
                                   100 * err, "%", target,
                                   abs(err) <= 0.05 if target and waves_in else None))
@@ -436,16 +437,16 @@ def flume(size: str, out_dir: Path) -> CaseReport:
         ax.set_ylabel("eta [m]")
         ax.legend(fontsize=7, loc="upper left")
     axes[-1].set_xlabel("t [s]")
-    axes[0].set_title(f"Wave gauges, target H = {p.wave_height:g} m (dotted: +-H/2), "
+    axes[0].set_title(f"Wave gauges, walls {treatment}, target H = {p.wave_height:g} m (dotted: +-H/2), "
                       f"T = {p.period:g} s, h = {depth:g} m, dx = {scene.resolution.dx:.3g} m",
                       fontsize=8)
     fig.tight_layout()
-    rep.figures.append(out_dir / "flume_gauges.png")
+    rep.figures.append(out_dir / _tname("flume_gauges", treatment, ".png"))
     fig.savefig(rep.figures[-1], dpi=110)
     plt.close(fig)
     rep.metrics.append(Metric("h / dx", depth / scene.resolution.dx, "-"))
     rep.metrics.append(Metric("H / dx", p.wave_height / scene.resolution.dx, "-"))
-    rep.notes.append(f"H/L = {p.wave_height / L:.4f}, kh = {2 * math.pi / L * depth:.3f}, "
+    rep.notes.append(f"{treatment}: H/L = {p.wave_height / L:.4f}, kh = {2 * math.pi / L * depth:.3f}, "
                      f"paddle stroke S = {2 * paddle_motion(scene)[0]:.4f} m (Biesel), "
                      f"alpha = {scene.fluid.alpha:g}")
     return rep
