@@ -63,3 +63,23 @@ def test_p1_reported_for_every_estimator(ci):
     assert len(rises) == 7  # eq. 8, Shepard 0/h/2h, wide kernel, wall-normal fit and mean
     # missed at this size (the SPH front arrives ~20 % late, see the report): stated bound
     assert min(m.value for m in rises) < 30.0
+
+
+def test_flume_gauges_see_the_paddle_waves(ci):
+    """At the ci size (h/dx = 15, H/dx = 2.3) the waves lose about half their height per
+    wavelength to numerical dissipation (measured: -51, -78, -89 % at 1, 2, 3 L; the 5 %
+    target is for the full size): stated bound, every gauge sees whole waves, heights fall
+    with distance, and the first gauge keeps more than 30 % of the target height."""
+    heights = [m for m in ci[2]["flume"].metrics if m.name.startswith("H at ")]
+    assert len(heights) == 3
+    assert all(int(m.name.split("mean of ")[1].split()[0]) >= 2 for m in heights)
+    values = [m.value for m in heights]
+    assert values[0] > values[1] > values[2]
+    assert -70.0 < values[0] < 10.0
+
+
+def test_goda_wall_pressure_is_of_goda_size(ci):
+    """Non-breaking regular wave on the slope at dx = 0.2 m (H/dx = 1.5): the measured maximum
+    wave pressure at the still-water level is 0.83 x Goda's p1; no target, a stated bound."""
+    ratio = metric(ci[2]["goda_wall"], "max wave pressure at the still-water level").value
+    assert 0.5 < ratio < 1.5
