@@ -6,17 +6,19 @@
 Runs the first N steps of inputs/wave.in (no snapshots or restarts) in a temporary directory
 and writes results/bench_steps.md (the README points there). Ratios are measured in one run of
 this script; the absolute numbers depend on the machine and on what else it is doing.
+`seawall bench perf` (scripts/bench_perf.py) is the fuller benchmark: segments from a running
+state, the pair-only reference, two sizes, tuning options, paper resolution.
 """
 
 from __future__ import annotations
 
 import argparse
-import re
 import tempfile
 from pathlib import Path
 
 from seawall import geometry
 from seawall.lammps import run_lammps
+from seawall.perf import parse_timing
 from seawall.pipeline import wave_input
 from seawall.provenance import versions
 from seawall.scene import derived, lammps_vars, load_scene
@@ -25,11 +27,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def timing(log: str) -> tuple[float, dict[str, float]]:
-    loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on", log).group(1))
-    sections = {m.group(1): float(m.group(2)) for m in
-                re.finditer(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|.*\|\s*([0-9.]+)\s*$",
-                            log, flags=re.M)}
-    return loop, sections
+    """Loop time [s] and the timer breakdown (% of it) of the log's last run."""
+    t = parse_timing(log)[-1]
+    return t.loop_time, t.percent
 
 
 def main() -> None:

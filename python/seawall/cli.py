@@ -116,6 +116,14 @@ def cmd_bench(args) -> int:
                   f"max |v| = {c.max_speed:6.3g} m/s  rho in [{c.rho_min:.5g}, {c.rho_max:.5g}]"
                   f"  {c.detail}")
         print(f"csv: {csv_path}\nmap: {png}")
+    elif args.what == "perf":
+        from seawall.perf import SIZES, perf
+
+        perf(args.out or "runs/perf", results=args.results, sizes=tuple(args.sizes or SIZES),
+             reuse_warm=args.reuse_warm,
+             **{k: v for k, v in (("steps", args.steps), ("paper_steps", args.paper_steps),
+                                  ("warm", args.warm)) if v is not None})
+        print(f"report: {Path(args.results or args.out or 'runs/perf') / 'perf.md'}")
     return 0
 
 
@@ -214,10 +222,17 @@ def build_parser() -> argparse.ArgumentParser:
                      help="run only this case (repeatable)")
     val.set_defaults(func=cmd_validate)
 
-    bench = sub.add_parser("bench", help="benchmarks: envelope (stability map)")
-    bench.add_argument("what", choices=("envelope",))
+    bench = sub.add_parser("bench", help="benchmarks: envelope (stability map), perf (speed)")
+    bench.add_argument("what", choices=("envelope", "perf"))
     bench.add_argument("--out", help="output directory (default runs/<what>)")
     bench.add_argument("--workers", type=int, default=2, help="runs at once (1 rank each)")
+    bench.add_argument("--results", help="perf: where perf.md/perf.json go (default --out)")
+    bench.add_argument("--sizes", type=float, nargs="+", help="perf: bench dx values [m]")
+    bench.add_argument("--steps", type=int, help="perf: steps per segment")
+    bench.add_argument("--paper-steps", type=int, help="perf: steps at paper resolution")
+    bench.add_argument("--warm", type=float, help="perf: segments start at this time [s]")
+    bench.add_argument("--reuse-warm", action="store_true",
+                       help="perf: keep finished warm-up runs found in --out")
     bench.set_defaults(func=cmd_bench)
 
     foam = sub.add_parser("foam", help="the scene in OpenFOAM interFoam (VOF) -> results.h5 in "

@@ -1,0 +1,749 @@
+"""Performance report of the seawall pipeline: `seawall bench perf` -> results/perf.{md,json}.
+
+Every number comes from LAMMPS runs (and reductions) made by one call of :func:`perf`, so the
+ratios compare runs made under the same load. Per bench size (the paper scene at a coarse dx):
+
+1. a *warm-up* run of inputs/wave.in from t = 0 to ``warm`` s writes a restart file:
+   the segments below start from that state (waves running, the paddle at speed), not from
+   the fluid at rest (where the lists are rebuilt less than half as often: every 45 steps
+   against 20 at dx = 0.1 m);
+2. *full*: wave.in resumed from it (`-var restart`, as ``seawall run --resume`` runs it: plugin
+   wall force and paddle, run guard, dumps, rcb load balance) on 1 rank, on 2 ranks with rcb and
+   on 2 ranks with the stock brick decomposition (balance 0);
+3. *pair-only*: inputs/bench/pair_only.in on the same restart, 1 rank: stock pair sph/taitwater
+   and fix sph only, the particles held still (timestep 0) and the neighbour lists rebuilt at
+   the full run's average interval, i.e. the same particles, neighbours and build count;
+4. the *tuning* options (neighbour skin, check interval, dumps, balance interval) as segments
+   of the full 2-rank run, from copies of wave.in with one line changed (:func:`tuned_input`);
+5. *reduction*: a full 1-rank segment with the near-wall dump written every step, reduced by
+   the dump reader before its speed-up (reduce.py at git revision REDUCER_BASELINE) and now.
+
+And once: the paper scene at paper resolution on 2 ranks from t = 0 for ``paper_steps``
+steps, whose rate, corrected by the slow-down of a whole run against its first steps, is
+extrapolated to the 40 s run (time to solution; an extrapolation, not a measurement).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from seawall import geometry
+from seawall.lammps import parse_thermo, run_lammps
+from seawall.pipeline import wave_input, write_run_json
+from seawall.provenance import versions
+from seawall.runtime import repo_root
+from seawall.scene import Scene, derived, lammps_vars, load_scene
+
+PAPER_SCENE = "inputs/scenes/seawall_paper.toml"
+PAIR_ONLY = "inputs/bench/pair_only.in"
+SIZES = (0.1, 0.07)    # m: the bench sizes (7.7k and 15.7k particles)
+STEPS = 3000           # steps per segment
+WARM = 5.0             # s: the segments start here (the paddle at 40 % of its stroke)
+PAPER_STEPS = 2000     # steps of the paper-resolution segment
+RANKS = 2
+# the reduce.py whose dump reader the speed-up replaced (the "before" of the reduction rate)
+REDUCER_BASELINE = "2ba0960"
+TARGETS = {"pipeline_vs_pair": 0.9, "parallel_efficiency": 0.85,
+           "reduction_rate": 2.0e6, "time_to_solution_min": 45.0}
+# tuning options: name -> (wave.in changes for tuned_input, -var overrides)
+TUNING = {
+    "default (skin 0.2 h, check every step, balance every 1000)": ({}, {}),
+    "skin 0.1 h": ({"skin": 0.1}, {}),
+    "skin 0.3 h": ({"skin": 0.3}, {}),
+    "skin 0.5 h": ({"skin": 0.5}, {}),
+    "check every 2 steps": ({"neigh_every": 2}, {}),
+    "check every 5 steps": ({"neigh_every": 5}, {}),
+    "no dumps": ({}, {"probe_every": 100_000_000, "snap_every": 0, "restart_every": 0}),
+    "balance every 100": ({"balance_every": 100}, {}),
+    "balance every 10000": ({"balance_every": 10000}, {}),
+}
+
+
+# --------------------------------------------------------------------------------------------
+# LAMMPS log: the timer breakdown
+# --------------------------------------------------------------------------------------------
+
+SECTIONS = ("Pair", "Bond", "Kspace", "Neigh", "Comm", "Output", "Modify", "Other")
+_LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms",
+                   re.M)
+_ROW = re.compile(r"^(\w+)\s*\|(.*)$")
+_BUILDS = re.compile(r"^Neighbor list builds = (\d+)", re.M)
+_DANGEROUS = re.compile(r"^Dangerous builds = (\d+)", re.M)
+_CPU_USE = re.compile(r"^([0-9.]+)% CPU use with", re.M)
+
+
+@dataclass(frozen=True)
+class Timing:
+    """One `run` of a LAMMPS log: loop time [s], ranks, steps, atoms, and per section of the
+    "MPI task timing breakdown" the average time over ranks [s] and its % of the loop time;
+    cpu_use: LAMMPS' "% CPU use" (CPU time / wall time per rank: well below 100 on a machine
+    busy with other work)."""
+    loop_time: float
+    procs: int
+    steps: int
+    atoms: int
+    seconds: dict
+    percent: dict
+    neighbor_builds: int | None
+    dangerous_builds: int | None
+    cpu_use: float | None = None
+
+    @property
+    def steps_per_s(self) -> float:
+        return self.steps / self.loop_time if self.loop_time > 0 else math.nan
+
+
+def parse_timing(text: str) -> list[Timing]:
+    """Every run's timing in a LAMMPS log (one Timing per "Loop time of" line)."""
+    out = []
+    loops = list(_LOOP.finditer(text))
+    for n, m in enumerate(loops):
+        end = loops[n + 1].start() if n + 1 < len(loops) else len(text)
+        chunk = text[m.end():end]
+        seconds, percent = {}, {}
+        head = chunk.find("MPI task timing breakdown:")
+        if head >= 0:
+            for line in chunk[head:].splitlines()[3:]:
+                row = _ROW.match(line)
+                if row is None or row.group(1) not in SECTIONS:
+                    if seconds:
+                        break
+                    continue
+                cells = [c.strip() for c in row.group(2).split("|")]
+                if len(cells) != 5:
+                    raise ValueError(f"timing breakdown row {line!r}: expected 6 '|' fields")
+                seconds[row.group(1)] = float(cells[1])  # avg over ranks
+                percent[row.group(1)] = float(cells[4])
+        builds, dangerous = _BUILDS.search(chunk), _DANGEROUS.search(chunk)
+        cpu = _CPU_USE.search(chunk)
+        out.append(Timing(float(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4)),
+                          seconds, percent, int(builds.group(1)) if builds else None,
+                          int(dangerous.group(1)) if dangerous else None,
+                          float(cpu.group(1)) if cpu else None))
+    return out
+
+
+def last_timing(log: Path) -> Timing:
+    runs = parse_timing(Path(log).read_text())
+    if not runs:
+        raise ValueError(f"{log}: no 'Loop time of' line (did the run finish?)")
+    return runs[-1]
+
+
+def rate_profile(text: str) -> tuple[list[float], list[float]]:
+    """(step, elapsed loop seconds) at every thermo line of the last run (thermo column CPU)."""
+    block = parse_thermo(text)[-1]
+    if "CPU" not in block:
+        raise ValueError("thermo output has no CPU column")
+    return block["Step"], block["CPU"]
+
+
+def slowdown(text: str, first_steps: int) -> dict:
+    """A whole run's mean rate against its rate over the first `first_steps` steps."""
+    steps, cpu = rate_profile(text)
+    k = next((i for i, s in enumerate(steps) if s - steps[0] >= first_steps), None)
+    if k is None or cpu[-1] <= 0 or cpu[k] <= 0:
+        raise ValueError(f"the run has fewer than {first_steps} steps of thermo output")
+    first = (steps[k] - steps[0]) / cpu[k]
+    whole = (steps[-1] - steps[0]) / cpu[-1]
+    return {"first_steps": steps[k] - steps[0], "first_rate": first, "mean_rate": whole,
+            "factor": whole / first, "steps": steps[-1] - steps[0]}
+
+
+# --------------------------------------------------------------------------------------------
+# Inputs
+# --------------------------------------------------------------------------------------------
+
+_TUNE_LINES = {
+    "skin": ("neighbor     $(0.2*v_h) bin\n", "neighbor     $({v}*v_h) bin\n"),
+    "neigh_every": ("neigh_modify every 1 delay 0 check yes\n",
+                    "neigh_modify every {v} delay 0 check yes\n"),
+    "balance_every": ('then "fix balance all balance 1000 1.1 rcb"',
+                      'then "fix balance all balance {v} 1.1 rcb"'),
+}
+
+
+def tuned_input(dest: Path, **changes) -> Path:
+    """A copy of inputs/wave.in at `dest` with tuning lines changed: skin (neighbour skin / h),
+    neigh_every (steps between list checks), balance_every (steps between rcb balances).
+    Raises ValueError if wave.in no longer holds the line a change replaces."""
+    text = wave_input().read_text()
+    for name, value in changes.items():
+        if name not in _TUNE_LINES:
+            raise ValueError(f"unknown tuning option {name!r}; allowed: {sorted(_TUNE_LINES)}")
+        if not (isinstance(value, (int, float)) and value > 0):
+            raise ValueError(f"tuning option {name} must be a number > 0, got {value!r}")
+        old, new = _TUNE_LINES[name]
+        if text.count(old) != 1:
+            raise ValueError(f"inputs/wave.in has no single line {old.strip()!r} to tune")
+        text = text.replace(old, new.format(v=value))
+    dest = Path(dest)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    dest.write_text(text)
+    return dest
+
+
+def bench_scene(dx: float, scene_path: str | Path = PAPER_SCENE) -> Scene:
+    scene = load_scene(repo_root() / scene_path)
+    if scene.walls.treatment != "lj":
+        raise ValueError(f"the pair-only input knows walls.treatment 'lj' only, the scene has "
+                         f"{scene.walls.treatment!r}")
+    return scene.replace({"resolution.dx": dx})
+
+
+# --------------------------------------------------------------------------------------------
+# Runs
+# --------------------------------------------------------------------------------------------
+
+@dataclass
+class Segment:
+    """One timed LAMMPS run."""
+    name: str
+    dx: float
+    ranks: int
+    decomposition: str      # rcb | brick
+    atoms: int
+    steps: int
+    loop_time: float        # s
+    wall_time: float        # s, the whole process (setup included)
+    steps_per_s: float
+    particle_steps_per_s: float
+    percent: dict           # timer breakdown, % of the loop time
+    seconds: dict
+    neighbor_builds: int | None
+    dangerous_builds: int | None
+    cpu_use: float | None   # % (LAMMPS' "CPU use": < 100 when other work took the cores)
+    run_dir: str
+    extra: dict = field(default_factory=dict)
+
+
+def _segment(name, dx, ranks, decomposition, run, run_dir) -> Segment:
+    t = last_timing(run.log)
+    rate = t.steps_per_s
+    seg = Segment(name, dx, ranks, decomposition, t.atoms, t.steps, t.loop_time,
+                  run.wall_time, rate, rate * t.atoms, t.percent, t.seconds,
+                  t.neighbor_builds, t.dangerous_builds, t.cpu_use, str(run_dir))
+    # steps per CPU second of all ranks: the rate on cores of its own (MPI waits spin, so
+    # a rank waiting for a descheduled partner still counts: a pessimistic estimate)
+    cpu = t.loop_time * (t.cpu_use or math.nan) / 100.0 * ranks
+    seg.extra["steps_per_cpu_s"] = t.steps / cpu if cpu > 0 else math.nan
+    return seg
+
+
+@dataclass(frozen=True)
+class _Finished:
+    """A LAMMPS run found on disk (the warm-up of an earlier bench call)."""
+    log: Path
+    wall_time: float
+
+
+def _warm_up(scene: Scene, run_dir: Path, warm: float, ranks: int, reuse: bool):
+    """wave.in from t = 0 to `warm` s; returns (restart file, its step, the run).
+
+    reuse: keep a finished warm-up of the same scene and step in run_dir (it only sets the
+    state the segments start from, no ratio depends on its speed)."""
+    d = derived(scene)
+    step = max(1, round(warm / d["dt"]))
+    restart = run_dir / "wave.restart.1"
+    if reuse and restart.is_file() and (run_dir / "log.lammps").is_file():
+        meta = json.loads((run_dir / "run.json").read_text())
+        runs = parse_timing((run_dir / "log.lammps").read_text())
+        if meta.get("lammps_vars") == lammps_vars(scene) and runs and runs[-1].steps == step:
+            return restart, step, _Finished(run_dir / "log.lammps", math.nan)
+    variables = {**lammps_vars(scene), "run_steps": step, "restart_every": step,
+                 "snap_every": 0}
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_run_json(scene, run_dir)
+    run = run_lammps(input=_copy(wave_input(), run_dir), cwd=run_dir, np=ranks,
+                     variables=variables)
+    if not restart.is_file():
+        raise FileNotFoundError(f"the warm-up run wrote no {restart}")
+    return restart, step, run
+
+
+def _copy(src: Path, run_dir: Path, name: str = "wave.in") -> Path:
+    """LAMMPS reads its input lazily: each run gets its own copy (as run_scene does)."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    dest = run_dir / name
+    if Path(src).resolve() != dest.resolve():
+        shutil.copyfile(src, dest)
+    return dest
+
+
+def _full(scene, restart, step, steps, run_dir, *, ranks, balance=1, tune=None, overrides=None):
+    """wave.in resumed from `restart` (step `step`) for `steps` steps."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(restart, run_dir / restart.name)
+    script = tuned_input(run_dir / "wave.in", **(tune or {}))
+    write_run_json(scene, run_dir)
+    variables = {**lammps_vars(scene), "restart": restart.name, "run_steps": step + steps,
+                 "balance": balance, **(overrides or {})}
+    return run_lammps(input=script, cwd=run_dir, np=ranks, variables=variables)
+
+
+def _pair_only(scene, restart, steps, neigh_every, run_dir):
+    run_dir.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(restart, run_dir / restart.name)
+    v = lammps_vars(scene)
+    variables = {"restart": restart.name, "pairsph": v["pairsph"], "dx": v["dx"],
+                 "hfac": v["hfac"], "rho0": v["rho0"], "c0": v["c0"], "visc": v["visc"],
+                 "g": v["g"], "r0": v["r0"], "neigh_every": neigh_every,
+                 "thermo_every": v["thermo_every"], "run_steps": steps}
+    script = _copy(repo_root() / PAIR_ONLY, run_dir, "pair_only.in")
+    return run_lammps(input=script, cwd=run_dir, np=1, variables=variables)
+
+
+# --------------------------------------------------------------------------------------------
+# Reduction throughput
+# --------------------------------------------------------------------------------------------
+
+def baseline_reducer(revision: str = REDUCER_BASELINE):
+    """python/seawall/reduce.py at git `revision`, imported as seawall._reduce_<revision>."""
+    name = f"seawall._reduce_{revision}"
+    if name in sys.modules:
+        return sys.modules[name]
+    src = subprocess.run(["git", "-C", str(repo_root()), "show",
+                          f"{revision}:python/seawall/reduce.py"],
+                         capture_output=True, text=True, check=True).stdout
+    spec = importlib.util.spec_from_loader(name, loader=None)
+    module = importlib.util.module_from_spec(spec)
+    module.__package__ = "seawall"
+    exec(compile(src, f"<reduce.py at {revision}>", "exec"), module.__dict__)  # noqa: S102
+    sys.modules[name] = module
+    return module
+
+
+def _wall_pressure(module, run_dir: Path, reader):
+    d = module.load_run_json(run_dir)["derived"]
+    return module.WallPressure(reader, d["x_wall"], d["probe_heights"], rho0=d["rho0"],
+                               c0=d["c0"], gamma=d["gamma"], h=d["h"], mass=d["mass"],
+                               dt=d["dt"], g=d["g"], kernel=d.get("kernel", "lucy"),
+                               y_swl=d["y_swl"], y_wall_toe=d["y_wall_toe"])
+
+
+def _time_pressures(module, run_dir: Path, path: Path) -> tuple[float, float]:
+    """(wall, CPU) seconds from the dump file to the wall-pressure arrays (index, parse,
+    kernel sums), as reduce_run does it (a reader that stops before a damaged frame)."""
+    t0, c0 = time.perf_counter(), time.process_time()
+    reader = module.LammpsDump(path, dt=1.0, columns=(), on_corrupt="stop")
+    _wall_pressure(module, run_dir, reader).run()
+    reader.close()
+    return time.perf_counter() - t0, time.process_time() - c0
+
+
+def _time_reduce_run(module, run_dir: Path, out: Path, n_workers: int = 1):
+    t0, c0 = time.perf_counter(), time.process_time()
+    module.reduce_run(run_dir, out, n_workers=n_workers)
+    return time.perf_counter() - t0, time.process_time() - c0
+
+
+LEAN_COLUMNS = ("id", "type", "x", "y", "c_rho")  # what the reduction reads (+ id)
+
+
+def lean_copy(src: Path, dest: Path, columns=LEAN_COLUMNS) -> Path:
+    """A copy of a text dump with only `columns`, each field's text unchanged: what the dump
+    would be with `dump ... custom N FILE id type x y c_rho` in wave.in."""
+    data = Path(src).read_bytes()
+    lines = data.split(b"\n")
+    names = None
+    out = []
+    for line in lines:
+        if line.startswith(b"ITEM: ATOMS"):
+            names = line.split()[2:]
+            keep = [names.index(c.encode()) for c in columns]
+            out.append(b"ITEM: ATOMS " + b" ".join(c.encode() for c in columns))
+            continue
+        fields = line.split(b" ")
+        if names is not None and len(fields) == len(names) and fields[0].isdigit():
+            out.append(b" ".join(fields[k] for k in keep))
+        else:
+            out.append(line)
+    Path(dest).write_bytes(b"\n".join(out))
+    return Path(dest)
+
+
+def _link_reduce_dir(src_dir: Path, dest: Path, dump: Path | None = None) -> Path:
+    """dest/ with run.json, paddle.dat and the wall dump of src_dir (or `dump`) only."""
+    from seawall import reduce as now
+
+    dest.mkdir(exist_ok=True)
+    for name in (now.RUN_JSON, now.PADDLE_DAT):
+        if (src_dir / name).is_file() and not (dest / name).exists():
+            os.symlink((src_dir / name).resolve(), dest / name)
+    wall = dest / now.WALL_DUMP
+    if not wall.exists():
+        os.symlink((dump or now.find_dump(src_dir, now.WALL_DUMP)).resolve(), wall)
+    return dest
+
+
+def reduction_rates(run_dir: Path, *, repeats: int = 3) -> dict:
+    """Particle-frames/s of the near-wall dump of `run_dir` (which needs run.json): the reader
+    before the speed-up and now, dump -> pressures and reduce_run (-> results.h5, without the
+    snapshot dump), interleaved, best of `repeats`; the same dump with the lean columns
+    (:data:`LEAN_COLUMNS`), reduce_run in 2 processes, and the analysis alone (frames parsed
+    beforehand: the bound for a dump format that costs nothing to parse)."""
+    from seawall import reduce as now
+
+    before = baseline_reducer()
+    path = now.find_dump(run_dir, now.WALL_DUMP)
+    lean_dir = run_dir / "reduce_lean"
+    lean_dir.mkdir(exist_ok=True)
+    lean = lean_copy(path, lean_dir / "lean.lammpstrj")
+    lean_dir = _link_reduce_dir(run_dir, lean_dir, lean)
+    lean = lean_dir / now.WALL_DUMP
+    with now.LammpsDump(path, columns=()) as index:
+        pf = int(index.n_atoms.sum())
+        frames = index.n_frames
+    red_dir = _link_reduce_dir(run_dir, run_dir / "reduce_only")  # no snapshot dump
+    jobs = {
+        "pressures_before": lambda: _time_pressures(before, run_dir, path),
+        "pressures_now": lambda: _time_pressures(now, run_dir, path),
+        "pressures_lean": lambda: _time_pressures(now, lean_dir, lean),
+        "reduce_run_before": lambda: _time_reduce_run(before, red_dir, red_dir / "b.h5"),
+        "reduce_run_now": lambda: _time_reduce_run(now, red_dir, red_dir / "n.h5"),
+        "reduce_run_2proc": lambda: _time_reduce_run(now, red_dir, red_dir / "n2.h5", 2),
+        "analysis_only": lambda: _time_analysis(now, run_dir, path),
+    }
+    best = {k: (math.inf, math.inf) for k in jobs}
+    for _ in range(repeats):  # interleaved: a burst of other work hits every variant alike
+        for k, job in jobs.items():
+            wall, cpu = job()
+            best[k] = (min(best[k][0], wall), min(best[k][1], cpu))
+    out = {"particle_frames": pf, "frames": frames, "atoms_per_frame": pf / max(frames, 1)}
+    out.update({f"{k}_s": v[0] for k, v in best.items()})
+    out.update({f"{k}_rate": pf / v[0] for k, v in best.items()})
+    # per CPU second of this process (the 2-process run's workers are not counted: omitted)
+    out.update({f"{k}_cpu_rate": pf / v[1] for k, v in best.items() if k != "reduce_run_2proc"})
+    out["speedup_pressures"] = best["pressures_before"][0] / best["pressures_now"][0]
+    out["speedup_reduce_run"] = best["reduce_run_before"][0] / best["reduce_run_now"][0]
+    out["speedup_pressures_cpu"] = best["pressures_before"][1] / best["pressures_now"][1]
+    return out
+
+
+def _time_analysis(module, run_dir: Path, path: Path) -> float:
+    reader = module.LammpsDump(path, dt=1.0, columns=(), on_corrupt="stop")
+    wp = _wall_pressure(module, run_dir, reader)  # sets the columns
+    frames = list(reader)
+    reader._iter_frames = lambda indices: (frames[k] for k in indices)
+    t0, c0 = time.perf_counter(), time.process_time()
+    wp.run()
+    return time.perf_counter() - t0, time.process_time() - c0
+
+
+# --------------------------------------------------------------------------------------------
+# The bench
+# --------------------------------------------------------------------------------------------
+
+def _load() -> list[float]:
+    try:
+        return [round(x, 2) for x in os.getloadavg()]
+    except OSError:  # pragma: no cover
+        return []
+
+
+def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
+         warm: float = WARM, paper_dx: float | None = None, paper_steps: int = PAPER_STEPS,
+         tuning: dict | None = None, tuning_dx: float | None = None,
+         full_log: Path | str | None = None, scene_path: str | Path = PAPER_SCENE,
+         results: Path | str | None = None, repeats: int = 3, tuning_repeats: int = 2,
+         reuse_warm: bool = False, warm_ranks: int = 1,
+         log=print) -> dict:
+    """Run the bench (module docstring) in out_dir; write perf.json and perf.md to `results`
+    (default: out_dir). paper_dx None: the scene's own dx; tuning_dx None: the largest dx
+    (the quickest segments: `tuning_repeats` runs per option); full_log: a complete 40 s
+    wave.in log (thermo CPU column) for the slow-down of a whole run against its first steps (None: runs/demo/log.lammps if it is
+    complete, else the warm-up run of the last size); reuse_warm: keep finished warm-ups
+    found in out_dir; warm_ranks: ranks of the warm-up (1: on a machine shared with other
+    work a 2-rank run waits for its partner and is the slower one)."""
+    out_dir = Path(out_dir).resolve()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results = out_dir if results is None else Path(results)
+    tuning = TUNING if tuning is None else tuning
+    tuning_dx = max(sizes) if tuning_dx is None else tuning_dx
+    if steps < 10 or paper_steps < 10:
+        raise ValueError(f"steps and paper_steps must be >= 10, got {steps}, {paper_steps}")
+    report = {"command": " ".join(sys.argv), "versions": versions(), "load_start": _load(),
+              "repeats": repeats, "tuning_repeats": tuning_repeats, "steps": steps,
+              "warm": warm,
+              "sizes": {}, "tuning": [], "targets": TARGETS,
+              "started": time.strftime("%Y-%m-%d %H:%M:%S")}
+    for dx in sizes:
+        scene = bench_scene(dx, scene_path)
+        n = geometry.particle_counts(scene)["total"]
+        base = out_dir / f"dx{dx:g}"
+        log(f"perf: dx = {dx:g} m, {n} particles: warm-up to {warm:g} s on {warm_ranks} rank(s)")
+        restart, step, warm_run = _warm_up(scene, base / "warm", warm, warm_ranks, reuse_warm)
+        segs = {}
+        segs["full_1"] = _segment("full, 1 rank", dx, 1, "rcb",
+                                  _full(scene, restart, step, steps, base / "full_1", ranks=1),
+                                  base / "full_1")
+        builds = segs["full_1"].neighbor_builds or 1
+        every = max(1, round(steps / builds))
+        segs["pair_1"] = _segment("pair-only, 1 rank", dx, 1, "brick",
+                                  _pair_only(scene, restart, steps, every, base / "pair_1"),
+                                  base / "pair_1")
+        segs["pair_1"].extra["neigh_every"] = every
+        segs["full_2_rcb"] = _segment(f"full, {RANKS} ranks, rcb", dx, RANKS, "rcb",
+                                      _full(scene, restart, step, steps, base / "full_2_rcb",
+                                            ranks=RANKS), base / "full_2_rcb")
+        segs["full_2_brick"] = _segment(f"full, {RANKS} ranks, brick", dx, RANKS, "brick",
+                                        _full(scene, restart, step, steps, base / "full_2_brick",
+                                              ranks=RANKS, balance=0), base / "full_2_brick")
+        one = segs["full_1"].steps_per_s
+        size = {"dx": dx, "particles": n, "warm_step": step,
+                "warm_up": asdict(_segment("warm-up", dx, last_timing(warm_run.log).procs,
+                                           "rcb", warm_run, base / "warm")),
+                "segments": {k: asdict(s) for k, s in segs.items()},
+                "pipeline_vs_pair": one / segs["pair_1"].steps_per_s,
+                "pair_time_ratio": (segs["full_1"].seconds.get("Pair", math.nan)
+                                    / segs["pair_1"].seconds.get("Pair", math.nan)),
+                "efficiency_rcb": segs["full_2_rcb"].steps_per_s / (RANKS * one),
+                "efficiency_brick": segs["full_2_brick"].steps_per_s / (RANKS * one)}
+        cpu_one = segs["full_1"].extra["steps_per_cpu_s"]
+        for key in ("rcb", "brick"):  # the same ratio in CPU time (see _segment)
+            size[f"cpu_efficiency_{key}"] = (segs[f"full_2_{key}"].extra["steps_per_cpu_s"]
+                                             / cpu_one)
+        size["pipeline_vs_pair_cpu"] = cpu_one / segs["pair_1"].extra["steps_per_cpu_s"]
+        log(f"perf: dx = {dx:g}: full/pair-only {size['pipeline_vs_pair']:.3f}, efficiency "
+            f"rcb {size['efficiency_rcb']:.1%}, brick {size['efficiency_brick']:.1%}")
+        # the reduction: a dump with a frame every step (frames as the 200 Hz dump's)
+        red = base / "reduction"
+        _full(scene, restart, step, steps, red, ranks=1, overrides={"probe_every": 1})
+        size["reduction"] = reduction_rates(red, repeats=repeats)
+        log(f"perf: dx = {dx:g}: reduction {size['reduction']['pressures_now_rate']:.3g} "
+            f"particle-frames/s (before: {size['reduction']['pressures_before_rate']:.3g})")
+        if dx == tuning_dx:
+            # every option `repeats` times, interleaved; the fastest of each (the least
+            # disturbed by other work on the machine) is kept
+            kept = {}
+            for rep in range(tuning_repeats):
+                for name, (tune, overrides) in tuning.items():
+                    key = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")[:40]
+                    run_dir = base / "tune" / f"{key}_{rep}"
+                    s = _segment(name, dx, RANKS, "rcb",
+                                 _full(scene, restart, step, steps, run_dir, ranks=RANKS,
+                                       tune=tune, overrides=overrides), run_dir)
+                    s.extra["rates"] = kept[name].extra["rates"] if name in kept else []
+                    s.extra["rates"].append(s.steps_per_s)
+                    if name not in kept or s.steps_per_s > kept[name].steps_per_s:
+                        kept[name] = s
+                    kept[name].extra["rates"] = s.extra["rates"]
+                    log(f"perf: tuning {name}: {s.steps_per_s:.0f} steps/s")
+            report["tuning"] = [asdict(s) for s in kept.values()]
+        report["sizes"][f"{dx:g}"] = size
+        last_warm = base / "warm" / "log.lammps"
+    if report["tuning"]:
+        ref = report["tuning"][0]["steps_per_s"]
+        for t in report["tuning"]:
+            t["extra"]["vs_default"] = t["steps_per_s"] / ref
+    # time to solution at paper resolution
+    scene = load_scene(repo_root() / scene_path)
+    if paper_dx is not None:
+        scene = scene.replace({"resolution.dx": paper_dx})
+    d = derived(scene)
+    n = geometry.particle_counts(scene)["total"]
+    log(f"perf: paper resolution dx = {scene.resolution.dx:g} m, {n} particles, "
+        f"{paper_steps} steps on {RANKS} ranks")
+    run_dir = out_dir / "paper"
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_run_json(scene, run_dir)
+    run = run_lammps(input=_copy(wave_input(), run_dir), cwd=run_dir, np=RANKS,
+                     variables={**lammps_vars(scene), "run_steps": paper_steps})
+    seg = _segment("paper resolution, first steps", scene.resolution.dx, RANKS, "rcb", run,
+                   run_dir)
+    if full_log is None:
+        demo = repo_root() / "runs" / "demo" / "log.lammps"
+        complete = demo.is_file() and parse_timing(demo.read_text())
+        full_log = demo if complete else last_warm
+    slow = slowdown(Path(full_log).read_text(), paper_steps)
+    nsteps = math.ceil(scene.time.t_end / d["dt"] * (1 - 1e-9))
+    setup = max(seg.wall_time - seg.loop_time, 0.0)
+    loop = nsteps / (seg.steps_per_s * slow["factor"])
+    report["paper"] = {"segment": asdict(seg), "nsteps": nsteps, "t_end": scene.time.t_end,
+                       "dt": d["dt"], "particles": n, "setup_s": setup,
+                       "slowdown": {**slow, "log": str(full_log)},
+                       "time_to_solution_min": (setup + loop) / 60.0,
+                       "time_to_solution_first_rate_min": (setup + nsteps / seg.steps_per_s)
+                       / 60.0,
+                       # the same on cores of its own: CPU steps/s of both ranks / ranks
+                       "time_to_solution_cpu_min": (setup + nsteps / (
+                           seg.extra["steps_per_cpu_s"] * RANKS * slow["factor"])) / 60.0}
+    log(f"perf: paper resolution {seg.steps_per_s:.1f} steps/s; extrapolated time to solution "
+        f"{report['paper']['time_to_solution_min']:.0f} min")
+    report["load_end"] = _load()
+    report["finished"] = time.strftime("%Y-%m-%d %H:%M:%S")
+    results.mkdir(parents=True, exist_ok=True)
+    (results / "perf.json").write_text(json.dumps(report, indent=1, default=float) + "\n")
+    (results / "perf.md").write_text(markdown(report))
+    return report
+
+
+# --------------------------------------------------------------------------------------------
+# The report
+# --------------------------------------------------------------------------------------------
+
+def _pct(p: dict, key: str) -> str:
+    return f"{p[key]:.1f}" if key in p else "-"
+
+
+def _mark(value: float, target: float, higher: bool = True) -> str:
+    ok = value >= target if higher else value <= target
+    return "met" if ok else "**missed**"
+
+
+def markdown(r: dict) -> str:
+    T = r["targets"]
+    L = ["# Performance of the seawall pipeline", "",
+         f"`{r['command']}` ({r['started']} to {r['finished']}); lammps "
+         f"{r['versions'].get('lammps')}, git {r['versions'].get('git')}. Load average (1, 5, "
+         f"15 min) {r['load_start']} at the start, {r['load_end']} at the end, on a shared "
+         f"{os.cpu_count()}-core machine: absolute rates depend on that load; each ratio below "
+         f"compares runs of this one bench call.", "",
+         "Segments start from a restart file written by a warm-up run of `inputs/wave.in` "
+         "(the paper scene at the bench dx from t = 0), so they see running waves, not the "
+         "fluid at rest. *full* = wave.in resumed from it as `seawall run --resume` runs it "
+         "(plugin wall force and paddle, run guard every 10 steps, near-wall dump at 200 Hz, "
+         "thermo, rcb balance every 1000 steps); *pair-only* = `inputs/bench/pair_only.in`: "
+         "stock `pair sph/taitwater` + `fix sph` on the same restart with the particles held "
+         "still and the neighbour lists rebuilt at the full run's mean interval (same "
+         "particles, same neighbours, same build count).", "",
+         "## Summary", "",
+         "Wall: from wall-clock times. CPU: the same ratio from CPU seconds (LAMMPS' \"CPU "
+         "use\" x loop time x ranks; for the reduction the process's CPU time), an estimate of "
+         "the ratio on cores of its own, less disturbed by other work on the machine (for MPI "
+         "runs pessimistic: a rank spinning while its partner waits for a core counts).", "",
+         "| measure | dx [m] | wall | CPU | target | |", "| --- | --- | --- | --- | --- | --- |"]
+    uses = [g["cpu_use"] for s in r["sizes"].values() for g in s["segments"].values()
+            if g.get("cpu_use") is not None]
+    if uses and min(uses) < 80.0:  # LAMMPS ran on shared cores: say so where the numbers are
+        L[-2:-2] = [f"**The machine was busy:** LAMMPS' CPU use was {min(uses):.0f}-"
+                    f"{max(uses):.0f} % per rank (100 % on free cores). 1-rank ratios compare "
+                    "runs slowed alike; 2-rank runs wait for their partner's core, so their "
+                    "efficiencies measure the load, not the code.", ""]
+    for key, s in r["sizes"].items():
+        L.append(f"| full pipeline / pair-only (particle-steps/s, 1 rank) | {key} | "
+                 f"{s['pipeline_vs_pair']:.3f} | {s['pipeline_vs_pair_cpu']:.3f} | "
+                 f">= {T['pipeline_vs_pair']} | "
+                 f"{_mark(s['pipeline_vs_pair'], T['pipeline_vs_pair'])} |")
+    for key, s in r["sizes"].items():
+        for dec in ("rcb", "brick"):
+            L.append(f"| {RANKS}-rank parallel efficiency, {dec} | {key} | "
+                     f"{s['efficiency_' + dec]:.1%} | {s['cpu_efficiency_' + dec]:.1%} | "
+                     + (f">= {T['parallel_efficiency']:.0%} | "
+                        f"{_mark(s['efficiency_rcb'], T['parallel_efficiency'])} |"
+                        if dec == "rcb" else "(reference) | |"))
+    for key, s in r["sizes"].items():
+        red = s["reduction"]
+        L.append(f"| reduction, dump -> pressures (particle-frames/s, serial; before the "
+                 f"speed-up) | {key} | {red['pressures_now_rate']:.3g} "
+                 f"({red['pressures_before_rate']:.3g}) | {red['pressures_now_cpu_rate']:.3g} "
+                 f"({red['pressures_before_cpu_rate']:.3g}) | >= {T['reduction_rate']:.0e} | "
+                 f"{_mark(red['pressures_now_rate'], T['reduction_rate'])} |")
+    p = r["paper"]
+    L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} s, "
+             f"{RANKS} ranks), **extrapolated** | {p['segment']['dx']:g} | "
+             f"{p['time_to_solution_min']:.0f} min | {p['time_to_solution_cpu_min']:.0f} min | "
+             f"<= {T['time_to_solution_min']:.0f} min | "
+             f"{_mark(p['time_to_solution_min'], T['time_to_solution_min'], higher=False)} |")
+    L += ["", "## Full pipeline against the stock pair-only loop, and parallel efficiency", "",
+          "| dx [m] | particles | run | ranks | steps | steps/s | particle-steps/s | "
+          "ratio | neighbour builds | CPU use % | Pair % | Neigh % | Comm % | Modify % | "
+          "Output % | Other % |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- "
+          "| --- | --- |"]
+    for key, s in r["sizes"].items():
+        one = s["segments"]["full_1"]["steps_per_s"]
+        for seg in [s["warm_up"]] + list(s["segments"].values()):
+            label = f"{seg['steps_per_s'] / one / seg['ranks']:.3f}"
+            q = seg["percent"]
+            L.append(f"| {key} | {s['particles']} | {seg['name']} | {seg['ranks']} | "
+                     f"{seg['steps']} | {seg['steps_per_s']:.0f} | "
+                     f"{seg['particle_steps_per_s']:.3g} | {label} | {seg['neighbor_builds']} | "
+                     f"{seg['cpu_use']} | "
+                     + " | ".join(_pct(q, k) for k in ("Pair", "Neigh", "Comm", "Modify",
+                                                        "Output", "Other")) + " |")
+    L += ["", "ratio: steps/s against the full 1-rank run (for the 2-rank runs divided by 2: the "
+          "parallel efficiency). The warm-up row runs from t = 0 to the segments' start. "
+          "Percentages: LAMMPS' \"MPI task timing breakdown\" (average over ranks, % of the "
+          "loop time).", ""]
+    for key, s in r["sizes"].items():
+        L.append(f"- dx = {key} m: full / pair-only = {s['pipeline_vs_pair']:.3f}; the Pair "
+                 f"time of the two runs differs by a factor {s['pair_time_ratio']:.3f} (1 = the "
+                 f"same pair work); pair-only rebuilt its lists every "
+                 f"{s['segments']['pair_1']['extra']['neigh_every']} steps.")
+    L += ["", "## Reduction throughput (dump -> wall pressures)", "",
+          "A full 1-rank segment with the near-wall dump written every step (the frames hold "
+          "what the 200 Hz dump's hold), reduced serially. *before*: the reader of "
+          f"`python/seawall/reduce.py` at git {REDUCER_BASELINE} (imported from git history); "
+          "*now*: the current one; same process, interleaved, best of "
+          f"{r.get('repeats', 3)}. *dump -> pressures*: index, parse and the WallPressure kernel "
+          "sums; *reduce_run*: the same plus paddle.dat and writing results.h5. *analysis only*: "
+          "WallPressure over frames parsed beforehand, the bound for a dump format that costs "
+          "nothing to read.", "",
+          "| dx [m] | frames | atoms/frame | dump -> pressures before | now | speed-up | "
+          "now, lean columns | reduce_run before | now | now, 2 processes | analysis only | "
+          "per CPU s: pressures before | now | lean | analysis only |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- "
+          "| --- |"]
+    for key, s in r["sizes"].items():
+        x = s["reduction"]
+        L.append(f"| {key} | {x['frames']} | {x['atoms_per_frame']:.0f} | "
+                 f"{x['pressures_before_rate']:.3g} | {x['pressures_now_rate']:.3g} | "
+                 f"{x['speedup_pressures']:.2f} | {x['pressures_lean_rate']:.3g} | "
+                 f"{x['reduce_run_before_rate']:.3g} | {x['reduce_run_now_rate']:.3g} | "
+                 f"{x['reduce_run_2proc_rate']:.3g} | {x['analysis_only_rate']:.3g} | "
+                 f"{x['pressures_before_cpu_rate']:.3g} | {x['pressures_now_cpu_rate']:.3g} | "
+                 f"{x['pressures_lean_cpu_rate']:.3g} | {x['analysis_only_cpu_rate']:.3g} |")
+    L += ["", "(particle-frames/s.) *lean columns*: the same dump with only "
+          f"`{' '.join(LEAN_COLUMNS)}` (`seawall.perf.lean_copy`; the reduction reads type, x, "
+          "y and c_rho, and nothing reads the wall dump's z, vx, vy, vz); *2 processes*: "
+          "`reduce_run(n_workers=2)`.", ""]
+    if r["tuning"]:
+        t0 = r["tuning"][0]
+        L += ["## Tuning", "",
+              f"Segments of the full pipeline on {RANKS} ranks (rcb) at dx = {t0['dx']:g} m from "
+              f"the same restart, {r['tuning_repeats']} of each option interleaved (the fastest "
+              "kept), each from a copy of wave.in with one line changed "
+              "(`seawall.perf.tuned_input`) or with -var overrides (no dumps: probe_every "
+              "1e8, snap_every 0, restart_every 0).", "",
+              "| option | steps/s (best) | all repeats | vs default | neighbour builds | "
+              "dangerous builds | CPU use % | Pair % | Neigh % | Comm % | Modify % | Output % |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for t in r["tuning"]:
+            q = t["percent"]
+            rates = ", ".join(f"{x:.0f}" for x in t["extra"].get("rates", []))
+            L.append(f"| {t['name']} | {t['steps_per_s']:.0f} | {rates} | "
+                     f"{t['extra']['vs_default']:.3f} "
+                     f"| {t['neighbor_builds']} | {t['dangerous_builds']} | {t['cpu_use']} | "
+                     + " | ".join(_pct(q, k) for k in ("Pair", "Neigh", "Comm", "Modify",
+                                                        "Output")) + " |")
+        L.append("")
+    p, seg, sl = r["paper"], r["paper"]["segment"], r["paper"]["slowdown"]
+    L += ["## Time to solution at paper resolution (an extrapolation)", "",
+          f"The paper scene as `{PAPER_SCENE}` has it (dx = {seg['dx']:g} m, {p['particles']} "
+          f"particles, dt = {p['dt']:.4g} s, {p['nsteps']} steps for {p['t_end']:g} s) on "
+          f"{RANKS} ranks with rcb balance, from t = 0 for {seg['steps']} steps: "
+          f"{seg['steps_per_s']:.1f} steps/s ({seg['particle_steps_per_s']:.3g} particle-steps/s), "
+          f"set-up {p['setup_s']:.0f} s. Those first steps see the fluid almost at rest; "
+          f"`{sl['log']}` (a whole run, thermo CPU column) ran its first {sl['first_steps']:.0f} "
+          f"steps at {sl['first_rate']:.0f} steps/s and all {sl['steps']:.0f} at "
+          f"{sl['mean_rate']:.0f} steps/s: a factor {sl['factor']:.3f}, applied here (the "
+          "neighbour rebuild interval in steps, the main slow-down, does not depend on dx at "
+          "fixed CFL and skin/h).", "",
+          f"- extrapolated time to solution: set-up + {p['nsteps']} / ({seg['steps_per_s']:.1f} "
+          f"x {sl['factor']:.3f}) = **{p['time_to_solution_min']:.0f} min** (target <= "
+          f"{T['time_to_solution_min']:.0f} min); at the first steps' rate alone "
+          f"{p['time_to_solution_first_rate_min']:.0f} min.",
+          f"- timer breakdown of the segment: "
+          + ", ".join(f"{k} {v:.1f} %" for k, v in seg["percent"].items()), ""]
+    return "\n".join(L) + "\n"

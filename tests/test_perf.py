@@ -1,0 +1,225 @@
+"""seawall bench perf: the LAMMPS log parsers, the tuned inputs, the faster dump reader against
+the one it replaced, and the bench machinery end to end on a tiny scene (no wall-clock
+assertions: only that the report is complete and its ratios are sane)."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+
+import numpy as np
+import pytest
+
+from dumps import lattice, write_dump, write_run_dir
+from seawall import perf as P
+from seawall import reduce as red
+from seawall.pipeline import wave_input
+from seawall.results import read_results
+
+LOG = """LAMMPS (22 Jul 2025 - Update 4)
+   Step          Time           CPU
+         0   0              0
+      1000   0.1            0.5
+      2000   0.2            1.25
+      4000   0.4            3.25
+Loop time of 3.25 on 2 procs for 4000 steps with 7694 atoms
+
+98.1% CPU use with 2 MPI tasks x 1 OpenMP threads
+
+MPI task timing breakdown:
+Section |  min time  |  avg time  |  max time  |%varavg| %total
+---------------------------------------------------------------
+Pair    | 2.1        | 2.2        | 2.3        |   4.5 | 67.69
+Neigh   | 0.3        | 0.31       | 0.32       |   1.0 |  9.54
+Comm    | 0.2        | 0.3        | 0.4        |  33.3 |  9.23
+Output  | 0.01       | 0.0125     | 0.015      |   5.0 |  0.38
+Modify  | 0.3        | 0.35       | 0.4        |  10.0 | 10.77
+Other   |            | 0.0775     |            |       |  2.38
+
+Nlocal:           3847 ave        3933 max        3761 min
+Histogram: 1 0 0 0 0 0 0 0 0 1
+
+Total # of neighbors = 0
+Neighbor list builds = 235
+Dangerous builds = 0
+Total wall time: 0:00:04
+"""
+
+SECOND_RUN = """Loop time of 1.5 on 1 procs for 100 steps with 50 atoms
+
+MPI task timing breakdown:
+Section |  min time  |  avg time  |  max time  |%varavg| %total
+---------------------------------------------------------------
+Pair    | 1.2        | 1.2        | 1.2        |   0.0 | 80.00
+Other   |            | 0.3        |            |       | 20.00
+
+Neighbor list builds = 4
+Dangerous builds not checked
+"""
+
+
+def test_breakdown_of_a_log():
+    (t,) = P.parse_timing(LOG)
+    assert (t.loop_time, t.procs, t.steps, t.atoms) == (3.25, 2, 4000, 7694)
+    assert t.steps_per_s == pytest.approx(4000 / 3.25)
+    assert list(t.percent) == ["Pair", "Neigh", "Comm", "Output", "Modify", "Other"]
+    assert t.percent["Pair"] == 67.69 and t.percent["Other"] == 2.38
+    assert t.seconds["Comm"] == 0.3 and t.seconds["Other"] == 0.0775  # avg over ranks
+    assert sum(t.percent.values()) == pytest.approx(99.99)
+    assert (t.neighbor_builds, t.dangerous_builds) == (235, 0)
+    assert t.cpu_use == 98.1
+
+
+def test_breakdown_of_each_run_in_a_log(tmp_path):
+    runs = P.parse_timing(LOG + SECOND_RUN)
+    assert [r.steps for r in runs] == [4000, 100]
+    assert runs[1].percent == {"Pair": 80.0, "Other": 20.0}
+    assert runs[1].dangerous_builds is None  # "not checked"
+    assert runs[1].cpu_use is None
+    assert runs[0].percent["Modify"] == 10.77  # the second run's rows stay in the second
+    (tmp_path / "log.lammps").write_text(LOG + SECOND_RUN)
+    assert P.last_timing(tmp_path / "log.lammps").steps == 100
+
+
+def test_breakdown_errors(tmp_path):
+    assert P.parse_timing("no run here") == []
+    (tmp_path / "log.lammps").write_text("ERROR: Lost atoms\n")
+    with pytest.raises(ValueError, match="no 'Loop time of' line"):
+        P.last_timing(tmp_path / "log.lammps")
+    broken = LOG.replace("Neigh   | 0.3        | 0.31", "Neigh   | 0.3 0.31")
+    with pytest.raises(ValueError, match="Neigh .*expected 6 '\\|' fields"):
+        P.parse_timing(broken)
+
+
+def test_slowdown_of_a_whole_run_against_its_first_steps():
+    s = P.slowdown(LOG, 2000)
+    assert s["first_steps"] == 2000 and s["first_rate"] == pytest.approx(2000 / 1.25)
+    assert s["mean_rate"] == pytest.approx(4000 / 3.25)
+    assert s["factor"] == pytest.approx((4000 / 3.25) / (2000 / 1.25))
+    with pytest.raises(ValueError, match="fewer than 5000 steps"):
+        P.slowdown(LOG, 5000)
+
+
+def test_tuned_input_changes_one_line_each(tmp_path):
+    base = wave_input().read_text().splitlines()
+    out = P.tuned_input(tmp_path / "w.in", skin=0.3, neigh_every=5, balance_every=100)
+    new = out.read_text().splitlines()
+    changed = [(a, b) for a, b in zip(base, new) if a != b]
+    assert len(base) == len(new) and len(changed) == 3
+    assert sorted(b for _, b in changed) == sorted([
+        "neighbor     $(0.3*v_h) bin", "neigh_modify every 5 delay 0 check yes",
+        'if "${balance} == 1" then "fix balance all balance 100 1.1 rcb"'])
+    assert P.tuned_input(tmp_path / "same.in").read_text() == wave_input().read_text()
+    with pytest.raises(ValueError, match="unknown tuning option 'cutoff'"):
+        P.tuned_input(tmp_path / "x.in", cutoff=2)
+    with pytest.raises(ValueError, match="skin must be a number > 0"):
+        P.tuned_input(tmp_path / "x.in", skin=0)
+
+
+def test_every_tuning_option_applies_to_wave_in(tmp_path):
+    for name, (tune, _) in P.TUNING.items():
+        P.tuned_input(tmp_path / "w.in", **tune)  # raises if wave.in lacks the line
+
+
+# --- the dump reader: now against the reader it replaced -------------------------------------
+
+def test_current_reader_reduces_exactly_as_the_baseline(tmp_path):
+    write_run_dir(tmp_path / "run", n_frames=9)
+    before = P.baseline_reducer()
+    assert before is not red and before.LammpsDump is not red.LammpsDump
+    a = read_results(before.reduce_run(tmp_path / "run", tmp_path / "before.h5"))
+    b = read_results(red.reduce_run(tmp_path / "run", tmp_path / "now.h5"))
+    for key in ("wall/pressure_shepard", "wall/pressure_alpha", "wall/kernel_sum",
+                "wall/n_neighbours", "wall/valid", "wall/time", "wall/force_shepard",
+                "surface/eta"):
+        np.testing.assert_array_equal(a[key], b[key])
+
+
+@pytest.mark.parametrize("mode", ["raise", "stop"])
+def test_padded_fields_take_the_whitespace_parser(tmp_path, mode):
+    """Double spaces between fields or a leading blank (a dump_modify format with widths)
+    read exactly as LAMMPS' single-space lines."""
+    frames = [(0, lattice(n_columns=3)), (50, lattice(n_columns=2))]
+    plain = write_dump(tmp_path / "plain.lammpstrj", frames)
+    text = plain.read_text().splitlines(keepends=True)
+    padded = "".join(" " + line.replace(" ", "  ") if line[:1].isdigit() and " " in line
+                     and not line.startswith("ITEM") and len(line.split()) == 9 else line
+                     for line in text)
+    (tmp_path / "padded.lammpstrj").write_text(padded)
+    a = list(red.LammpsDump(plain, on_corrupt=mode))
+    b = list(red.LammpsDump(tmp_path / "padded.lammpstrj", on_corrupt=mode))
+    assert len(a) == len(b) == 2
+    for fa, fb in zip(a, b):
+        for c in ("type", "x", "y", "c_rho"):
+            np.testing.assert_array_equal(fa[c], fb[c])
+
+
+def test_box_bounds_cache_keeps_each_frames_box(tmp_path):
+    frames = [(i, lattice(n_columns=1), (0.0, -0.1 * i, 0.0), (3.0, 1.0 + i, 0.1))
+              for i in range(3)] + [(3, lattice(n_columns=1), (0.0, 0.0, 0.0), (3.0, 1.0, 0.1))]
+    r = red.LammpsDump(write_dump(tmp_path / "d.lammpstrj", frames))
+    np.testing.assert_array_equal(r.box_lo[:, 1], [0.0, -0.1, -0.2, 0.0])
+    np.testing.assert_array_equal(r.box_hi[:, 1], [1.0, 2.0, 3.0, 1.0])
+
+
+def test_lean_copy_keeps_the_reduced_columns_text_for_text(tmp_path):
+    full = write_dump(tmp_path / "full.lammpstrj", [(0, lattice(n_columns=3)),
+                                                    (50, lattice(n_columns=0)),
+                                                    (100, lattice(n_columns=2))])
+    lean = P.lean_copy(full, tmp_path / "lean.lammpstrj")
+    a, b = red.LammpsDump(full), red.LammpsDump(lean)
+    assert b.file_columns == P.LEAN_COLUMNS and list(a.n_atoms) == list(b.n_atoms)
+    np.testing.assert_array_equal(a.box_lo, b.box_lo)
+    for fa, fb in zip(a, b):
+        for c in ("type", "x", "y", "c_rho"):
+            np.testing.assert_array_equal(fa[c], fb[c])
+    assert lean.stat().st_size < 0.8 * full.stat().st_size
+
+
+# --- the bench, end to end on a tiny scene ---------------------------------------------------
+
+@pytest.fixture(scope="module")
+def tiny_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("perf")
+    tuning = dict(list(P.TUNING.items())[:2])
+    report = P.perf(out, sizes=(0.03,), steps=100, warm=0.05, paper_dx=0.03, paper_steps=50,
+                    tuning=tuning, scene_path="inputs/scenes/seawall_small.toml", repeats=1,
+                    tuning_repeats=1, full_log=None, log=lambda msg: None)
+    return out, report
+
+
+def test_tiny_bench_report_has_every_field(tiny_report):
+    out, report = tiny_report
+    saved = json.loads((out / "perf.json").read_text())
+    assert saved["sizes"].keys() == report["sizes"].keys() == {"0.03"}
+    size = saved["sizes"]["0.03"]
+    assert set(size["segments"]) == {"full_1", "pair_1", "full_2_rcb", "full_2_brick"}
+    for seg in list(size["segments"].values()) + [size["warm_up"], saved["paper"]["segment"]]:
+        assert seg["steps"] > 0 and seg["atoms"] > 0 and seg["steps_per_s"] > 0
+        assert {"Pair", "Neigh", "Comm", "Modify", "Output"} <= set(seg["percent"])
+        assert seg["neighbor_builds"] >= 1
+    assert size["segments"]["full_1"]["steps"] == size["segments"]["pair_1"]["steps"] == 100
+    for key in ("pipeline_vs_pair", "efficiency_rcb", "efficiency_brick"):
+        assert math.isfinite(size[key]) and 0 < size[key] < 2, (key, size[key])
+    r = size["reduction"]
+    assert r["frames"] == 101 and r["particle_frames"] > 0  # a frame every step, both ends
+    for key in ("pressures_before_rate", "pressures_now_rate", "reduce_run_before_rate",
+                "reduce_run_now_rate", "analysis_only_rate"):
+        assert math.isfinite(r[key]) and r[key] > 0
+    assert [t["name"] for t in saved["tuning"]] == list(P.TUNING)[:2]
+    assert saved["tuning"][0]["extra"]["vs_default"] == 1.0
+    p = saved["paper"]
+    assert p["nsteps"] == math.ceil(p["t_end"] / p["dt"] * (1 - 1e-9))
+    assert 0 < p["slowdown"]["factor"] < 2 and p["time_to_solution_min"] > 0
+
+
+def test_tiny_bench_markdown(tiny_report):
+    out, _ = tiny_report
+    md = (out / "perf.md").read_text()
+    for heading in ("## Summary", "## Full pipeline against the stock pair-only loop",
+                    "## Reduction throughput", "## Tuning", "## Time to solution"):
+        assert heading in md
+    assert "**extrapolated**" in md and "nan" not in md.lower()
+    summary = md.split("## Summary")[1].split("##")[0]
+    assert len(re.findall(r"^\| ", summary, re.M)) == 2 + 5  # header, rule, 5 measures
