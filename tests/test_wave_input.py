@@ -128,3 +128,24 @@ def test_cubic_kernel_scene_runs_the_cubic_pair_style(tmp_path, treatment):
     # at rest: the peak speed stays a small fraction of sqrt(g H) (settling of the lattice)
     H = scene.geometry.ds
     assert float(np.max(thermo["v_vmax_now"])) < 0.1 * np.sqrt(scene.fluid.g * H)
+
+
+def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
+    """output.gauges: wave.in dumps the fluid within 2h + dx of each gauge x, every
+    gauge_every steps (dump.gauge.lammpstrj), and nothing else."""
+    from seawall.reduce import LammpsDump
+
+    scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
+        {"output.gauges": [0.6, 1.4], "output.gauge_rate": 100.0})
+    d = derived(scene)
+    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+               variables={**lammps_vars(scene), "run_steps": 3 * d["gauge_every"]}, timeout=120)
+    dump = LammpsDump(tmp_path / "dump.gauge.lammpstrj", dt=d["dt"], columns=("type", "x"))
+    assert dump.n_frames == 4  # steps 0, 1, 2, 3 x gauge_every
+    for fr in dump:
+        x = fr["x"]
+        near = np.minimum(np.abs(x - 0.6), np.abs(x - 1.4))
+        assert np.all(near < d["gauge_halfwidth"]) and np.all(fr["type"] == 1)
+        # every fluid column within the band: (2 x 2 halfwidth / dx) columns x 25 rows
+        assert len(x) >= 0.9 * 2 * (2 * d["gauge_halfwidth"] / scene.resolution.dx) * 25
+    dump.close()
