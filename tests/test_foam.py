@@ -280,6 +280,18 @@ def test_compare_keeps_to_the_common_time_span(tmp_path):
     assert any("overlap up to t = 21.00 s" in n for n in c.notes)
 
 
+def test_a_run_is_reused_only_for_its_scene(tmp_path):
+    import json
+
+    s = scene("seawall_paper", **{"resolution.dx": 0.1})
+    old = s.to_dict()
+    del old["resolution"]["kernel"]  # a run written before the field existed (default lucy)
+    (tmp_path / "run.json").write_text(json.dumps({"scene": old}))
+    assert fr._same_scene(tmp_path, s)
+    assert not fr._same_scene(tmp_path, s.replace({"resolution.dx": 0.2}))
+    assert not fr._same_scene(tmp_path / "nothing", s)
+
+
 def test_wall_time_parsers(tmp_path):
     (tmp_path / "log.lammps").write_text("Loop time of 408.799 on 2 procs for 507693 steps with "
                                          "7694 atoms\n\n99.1% CPU use with 2 MPI tasks x 1\n")

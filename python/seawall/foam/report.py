@@ -55,14 +55,19 @@ DEMO_DIR = Path("runs/demo")
 # --------------------------------------------------------------------------------------------
 
 def _same_scene(path: Path, scene: Scene) -> bool:
-    """Does the run directory's foam.json / run.json hold this scene?"""
+    """Does the run directory's foam.json / run.json hold this scene?  The stored scene is
+    re-read through scene_from_dict, so fields added to the Scene since (with defaults) do
+    not make an old run look different."""
+    from ..scene import SceneError, scene_from_dict
+
     for name in (fc.FOAM_JSON, "run.json"):
         meta = path / name
         if meta.is_file():
             try:
-                return json.loads(meta.read_text())["scene"] == scene.to_dict()
-            except (ValueError, KeyError):
+                stored = scene_from_dict(json.loads(meta.read_text())["scene"])
+            except (ValueError, KeyError, SceneError):
                 return False
+            return stored.to_dict() == scene.to_dict()
     return False
 
 
@@ -168,7 +173,6 @@ def referee_p1(run_dir: Path, scene: Scene, figdir: Path) -> CaseReport:
     rep.notes.append(f"experiment: first rise above p/(rho g H) = 0.1 at t sqrt(g/H) = "
                      f"{rise_exp:.3f}; plateau mean (3 <= t sqrt(g/H) <= 5) = {plateau_exp:.3f}; "
                      f"VOF rise at {rise:.3f}")
-    rep.notes.append("particles column = cells of the mesh; wall time = interFoam clock time")
     fig, ax = _fig(7, 4)
     ax.plot(ref[:, 0], ref[:, 1], "k.", ms=4, label="Buchner (2002), P1")
     ax.plot(ts, p, lw=0.9, label=f"interFoam, cell {scene.resolution.dx:g} m")
@@ -501,7 +505,13 @@ def write_report(out_dir: Path | str = "results/foam", runs: Path | str = "runs/
     runs.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     reps = referee(size, runs, out_dir, np_=foam_np, log=log)
-    write_validation_report(reps, out_dir / "referee.md", size)
+    referee_md = write_validation_report(reps, out_dir / "referee.md", size)
+    text = referee_md.read_text().split("\n")
+    # validation's header names its own command; "particles" are the mesh's cells here
+    referee_md.write_text("\n".join(
+        [f"# VOF referee: interFoam dam breaks at the validation's `{size}` size", "",
+         "Regenerate: `seawall foam --report` (the format of `seawall validate`; "
+         "\"particles\" = cells, wall time = interFoam's clock time)."] + text[3:]))
     comparisons, timing = [], {}
     for name in scenes:
         scene = seawall_scene(name)
@@ -529,6 +539,10 @@ def write_report(out_dir: Path | str = "results/foam", runs: Path | str = "runs/
             for k, v in c.metrics.items():
                 w.writerow([c.scene, k, f"{v:.6g}", c.units.get(k, "")])
     return _markdown(out_dir / "report.md", reps, comparisons, timing, size)
+
+
+def _loads(la) -> str:
+    return "/".join(f"{x:.1f}" for x in la) if la else "?"
 
 
 def _markdown(path: Path, reps, comparisons, timing, size) -> Path:
@@ -566,8 +580,8 @@ def _markdown(path: Path, reps, comparisons, timing, size) -> Path:
                      f"use); VOF (interFoam, `{t['vof_run']}`) clock {v.get('clock_time_s', 0):.0f}"
                      f" s, execution (CPU) {v.get('execution_time_s', 0):.0f} s for {v['steps']} "
                      f"steps, {v['cells']} cells on {v['ranks']} rank(s) (1/5/15-min load averages "
-                     f"of the 2-core machine at its start {v['load_average_start']}, end "
-                     f"{v['load_average_end']})")
+                     f"of the 2-core machine at its start {_loads(v['load_average_start'])}, "
+                     f"end {_loads(v['load_average_end'])})")
             L.append(f"- CPU time (less sensitive to the load than clock time): SPH {cpu_s:.0f} "
                      f"core-s (loop x ranks x CPU use), VOF {cpu_v:.0f} core-s (execution time x "
                      f"ranks): VOF / SPH = {cpu_v / cpu_s:.2f}")
