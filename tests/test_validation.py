@@ -79,7 +79,8 @@ def test_flume_gauges_see_the_paddle_waves(ci):
 
 
 def test_goda_wall_pressure_is_of_goda_size(ci):
-    """Non-breaking regular wave on the slope at dx = 0.2 m (H/dx = 1.5): the measured maximum
-    wave pressure at the still-water level is 0.83 x Goda's p1; no target, a stated bound."""
+    """Non-breaking regular wave (H = 0.3 m, T = 3.4 s) on the slope at dx = 0.2 m (H/dx =
+    1.5): the measured maximum wave pressure at the still-water level is 0.93 x Goda's p1
+    (1.03 unfiltered), the profile within 0.21 p1 RMS; no target, a stated bound."""
     ratio = metric(ci[2]["goda_wall"], "max wave pressure at the still-water level").value
     assert 0.5 < ratio < 1.5
