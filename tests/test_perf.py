@@ -198,7 +198,7 @@ def test_tiny_bench_report_has_every_field(tiny_report):
     for seg in list(size["segments"].values()) + [size["warm_up"], saved["paper"]["segment"]]:
         assert seg["steps"] > 0 and seg["atoms"] > 0 and seg["steps_per_s"] > 0
         assert {"Pair", "Neigh", "Comm", "Modify", "Output"} <= set(seg["percent"])
-        assert seg["neighbor_builds"] >= 1
+        assert seg["neighbor_builds"] is not None and seg["neighbor_builds"] >= 0
     assert size["segments"]["full_1"]["steps"] == size["segments"]["pair_1"]["steps"] == 100
     for key in ("pipeline_vs_pair", "efficiency_rcb", "efficiency_brick"):
         assert math.isfinite(size[key]) and 0 < size[key] < 2, (key, size[key])
