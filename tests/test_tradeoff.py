@@ -82,15 +82,17 @@ def test_order_table_uses_the_base_scheme_levels_only():
 def test_choose_presets_from_the_front():
     e = "err_front_self"
     rows = [row(H=20, cpu=1, **{e: 0.12}), row(H=20, h=1.6, cpu=1.5, **{e: 0.08}),
-            row(H=40, cpu=8, **{e: 0.045}), row(H=40, kernel="cubic", cpu=9, **{e: 0.05}),
-            row(H=80, cpu=60, **{e: 0.02}), row(H=120, cpu=400, **{e: 0.021}),
+            row(H=20, h=1.0, cpu=0.5, **{e: 0.05}),         # h/dx below the reducer's limit
+            row(H=40, cpu=8, **{e: 0.045}), row(H=40, kernel="cubic", cpu=9, **{e: 0.04}),
+            row(H=40, kernel="cubic", cfl=0.05, cpu=18, **{e: 0.038}),  # within 10 %: dearer
             row(H=40, cfl=0.2, cpu=4, **{e: 0.01}),          # outside PRESET_LIMITS
+            row(H=80, cpu=60, **{e: 0.02}), row(H=80, kernel="cubic", cpu=70, **{e: 0.03}),
             row(H=80, cpu=1, status="speed", **{e: 0.001}),  # a guard stop
             row(H=160, cpu=900, err_front=0.001)]  # the reference: no self error, no preset
     p = T.choose_presets(rows)
     assert (p["draft"].H_over_dx, p["draft"].h_over_dx) == (20, 1.6)
-    assert (p["standard"].H_over_dx, p["standard"].kernel) == (40, "lucy")
-    assert p["fine"].H_over_dx == 80  # 120 costs more for no gain: off the front
+    assert (p["standard"].H_over_dx, p["standard"].kernel) == (40, "cubic")
+    assert (p["fine"].H_over_dx, p["fine"].kernel, p["fine"].cpu_time_s) == (80, "lucy", 60)
 
 
 def test_choose_presets_needs_a_candidate():

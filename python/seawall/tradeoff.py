@@ -65,15 +65,19 @@ FORCE_SMOOTH = 0.1       # s, running mean of the seawall force: removes the aco
 BASE = {"h_over_dx": 1.3, "kernel": "lucy", "cfl": 0.1, "mach": 0.1}
 KERNELS = ("lucy", "cubic")
 # presets are chosen among points inside these limits: the paper scene's spray reaches Mach
-# 0.25 at Mach 0.1 and CFL 0.2 fills it with noise the guard does not catch (results/envelope)
-PRESET_LIMITS = {"cfl": 0.1, "mach": 0.1}
-# the preset rules on the surge-front Pareto front of PRESET_METRIC: draft, the cheapest
-# point within 10 %; standard, the cheapest within 5 % (the validation target); fine, the
-# most accurate point. The metric is the discretisation error (the front against the finest
-# run of its kernel): against Martin & Moyce the finer runs lead the experiment by ~7 %, so
-# the coarse runs' smaller experimental error is numerical damping, not accuracy
+# 0.25 at Mach 0.1 and CFL 0.2 fills it with noise the guard does not catch (results/envelope);
+# the wall-pressure reducer's wet threshold needs h >= 1.08 dx (Lucy), 1.15 dx (cubic)
+PRESET_LIMITS = {"cfl": 0.1, "mach": 0.1, "h_over_dx_min": 1.15}
+# the presets on the surge-front Pareto front of PRESET_METRIC: at each resolution level (each
+# doubles H/dx, ~8x the cost; H/dx = 160 is the reference) the cheapest front point within
+# PRESET_TOLERANCE (relative) of the level's smallest error: a few % of error are not worth
+# twice the cost (e.g. CFL 0.05).
+# The metric is the discretisation error (the front against the finest run of its kernel):
+# against Martin & Moyce the finer runs lead the experiment by ~7 %, so the coarse runs'
+# smaller experimental error is numerical damping, not accuracy
 PRESET_METRIC = "err_front_self"
-PRESET_RULES = {"draft": 0.10, "standard": 0.05, "fine": None}
+PRESET_LEVELS = {"draft": 20, "standard": 40, "fine": 80}
+PRESET_TOLERANCE = 0.10
 PRIMARY = {"front": "err_front", "p1": "err_p1_rise", "hydrostatic": "err_hydro",
            "seawall": "err_seawall_peak"}
 ERROR_LABELS = {
@@ -467,24 +471,28 @@ def order_table(rows: list[Row]) -> list[dict]:
 
 def preset_candidates(rows: list[Row]) -> list[Row]:
     return [r for r in rows if r.case == "front" and r.ok and np.isfinite(r.error(PRESET_METRIC))
-            and r.cfl <= PRESET_LIMITS["cfl"] and r.mach <= PRESET_LIMITS["mach"]]
+            and r.cfl <= PRESET_LIMITS["cfl"] and r.mach <= PRESET_LIMITS["mach"]
+            and r.h_over_dx >= PRESET_LIMITS["h_over_dx_min"]]
 
 
 def choose_presets(rows: list[Row]) -> dict[str, Row]:
     """draft / standard / fine from the Pareto front (PRESET_METRIC vs CPU time, Row.cost) of
-    the surge-front points within PRESET_LIMITS: the cheapest front point with an error <=
-    PRESET_RULES[name], or the most accurate one (rule None, or no point meets the rule)."""
+    the surge-front points within PRESET_LIMITS: at the preset's H/dx (PRESET_LEVELS) the
+    cheapest front point with an error <= (1 + PRESET_TOLERANCE) x the level's smallest; a
+    level without a front point uses its candidates, a level without candidates no preset."""
     cands = preset_candidates(rows)
     if not cands:
         raise ValueError("no stable surge-front point within PRESET_LIMITS to choose presets from")
-    err = [r.error(PRESET_METRIC) for r in cands]
-    mask = pareto_front([r.cost for r in cands], err)
-    front = sorted((r for r, m in zip(cands, mask) if m), key=lambda r: r.cost)
-    best = min(front, key=lambda r: r.error(PRESET_METRIC))
+    mask = pareto_front([r.cost for r in cands], [r.error(PRESET_METRIC) for r in cands])
     out = {}
-    for name, limit in PRESET_RULES.items():
-        ok = [r for r in front if limit is not None and r.error(PRESET_METRIC) <= limit]
-        out[name] = ok[0] if ok else best
+    for name, level in PRESET_LEVELS.items():
+        at = [r for r, m in zip(cands, mask) if m and r.H_over_dx == level] or \
+            [r for r in cands if r.H_over_dx == level]
+        if at:
+            best = min(r.error(PRESET_METRIC) for r in at)
+            out[name] = min((r for r in at
+                             if r.error(PRESET_METRIC) <= (1 + PRESET_TOLERANCE) * best),
+                            key=lambda r: r.cost)
     return out
 
 
@@ -519,6 +527,11 @@ def read_csv(path: Path | str) -> list[Row]:
     return out
 
 
+def _per_cpu(r: Row) -> float:
+    """Particle-steps per CPU second: the throughput of one idle core."""
+    return r.particles * r.steps / r.cpu_time_s if r.steps and r.cpu_time_s > 0 else math.nan
+
+
 def _pct(v: float) -> str:
     return "-" if not np.isfinite(v) else f"{100 * v:.3g} %"
 
@@ -534,7 +547,8 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
               " (user + system, getrusage) of the 1-rank LAMMPS run, the Pareto axis: on a shared"
               " machine it is steadier than the wall time, which is listed too; *cost/sim-s/10k*"
               " = CPU seconds per simulated second per 10,000 particles; *particle-steps/s* ="
-              " atoms x steps / LAMMPS loop time (wall); *RSS* = max resident memory of the"
+              " atoms x steps / LAMMPS loop time (wall: on the shared machine a fraction of a"
+              " core's), *particle-steps / CPU s* the same per CPU second (an idle core's); *RSS* = max resident memory of the"
               " LAMMPS process (getrusage RUSAGE_CHILDREN in a fresh process per run), *LAMMPS mem* = its own"
               " 'Per MPI rank memory allocation' max. H = still-water depth (geometry.ds), so"
               " dx = H / (H/dx). A status other than ok is the run guard's stop cause.", ""]
@@ -542,15 +556,18 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
         lines += ["## Presets (python/seawall/presets.py)", "",
                   "Chosen from the Pareto front of the surge-front case (the discretisation "
                   "error, the front against the finest run of its kernel, vs CPU time) "
-                  f"among points with CFL <= {PRESET_LIMITS['cfl']} and Mach <= "
-                  f"{PRESET_LIMITS['mach']}: draft = the cheapest front point with error <= "
-                  f"{100 * PRESET_RULES['draft']:g} %, standard = the cheapest with <= "
-                  f"{100 * PRESET_RULES['standard']:g} %, fine = the most accurate. "
+                  f"among points with CFL <= {PRESET_LIMITS['cfl']}, Mach <= "
+                  f"{PRESET_LIMITS['mach']} (the paper scene's spray, results/envelope.md) and "
+                  f"h/dx >= {PRESET_LIMITS['h_over_dx_min']} (the wall-pressure reducer's wet "
+                  "threshold needs it): at H/dx = "
+                  + ", ".join(f"{v} ({k})" for k, v in PRESET_LEVELS.items())
+                  + f" the cheapest front point within {100 * PRESET_TOLERANCE:g} % (relative) "
+                  "of the level's smallest error. "
                   "Errors at the preset's scheme and H/dx in the other cases are listed where "
                   "measured.", "",
                   "| preset | H/dx | h/dx | kernel | CFL | Mach | front error vs finest | front "
                   "error vs experiment | P1 rise / plateau error | hydrostatic error | "
-                  "cost/sim-s/10k [CPU s] | particle-steps/s |",
+                  "cost/sim-s/10k [CPU s] | particle-steps / CPU s |",
                   "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for name, r in presets.items():
             same = [o for o in rows if o.ok and o.H_over_dx == r.H_over_dx and
@@ -561,7 +578,7 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
                          f" | {r.mach:g} | {_pct(r.err_front_self)} | {_pct(r.err_front)} | "
                          + (f"{_pct(p1.err_p1_rise)} / {_pct(p1.err_p1_plateau)}" if p1 else "-")
                          + f" | {_pct(hy.err_hydro) if hy else '-'} | "
-                         f"{r.cost_per_sim_s_per_10k:.4g} | {r.particle_steps_per_s:.3g} |")
+                         f"{r.cost_per_sim_s_per_10k:.4g} | {_per_cpu(r):.3g} |")
         lines.append("")
     orders = order_table(rows)
     if orders:
@@ -589,9 +606,10 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
         if not sel:
             continue
         lines += [f"## {case}", "", "| H/dx | dx [m] | h/dx | kernel | CFL | Mach | particles | "
-                  "status | " + " | ".join(heads[case]) + " | CPU [s] | wall [s] | particle-steps/s | "
-                  "cost/sim-s/10k | RSS [MB] | LAMMPS mem [MB] |",
-                  "|" + " --- |" * (15 + len(heads[case]) - 1)]
+                  "status | " + " | ".join(heads[case]) + " | CPU [s] | wall [s] | "
+                  "particle-steps/s | particle-steps / CPU s | cost/sim-s/10k | RSS [MB] | "
+                  "LAMMPS mem [MB] |",
+                  "|" + " --- |" * (16 + len(heads[case]) - 1)]
         for r in sel:
             vals = {"front": [_pct(r.err_front), _pct(r.err_front_self)],
                     "p1": [_pct(r.err_p1_rise), _pct(r.err_p1_plateau),
@@ -604,8 +622,9 @@ def write_markdown(rows: list[Row], path: Path, presets: dict[str, Row] | None,
             lines.append(f"| {r.H_over_dx:g} | {r.dx:.4g} | {r.h_over_dx:g} | {r.kernel} | "
                          f"{r.cfl:g} | {r.mach:g} | {r.particles} | {status} | "
                          + " | ".join(vals) + f" | {r.cpu_time_s:.1f} | {r.wall_time_s:.1f} | "
-                         f"{r.particle_steps_per_s:.3g} | {r.cost_per_sim_s_per_10k:.4g} | "
-                         f"{r.maxrss_mb:.0f} | {r.lammps_mem_mb:.3g} |")
+                         f"{r.particle_steps_per_s:.3g} | {_per_cpu(r):.3g} | "
+                         f"{r.cost_per_sim_s_per_10k:.4g} | {r.maxrss_mb:.0f} | "
+                         f"{r.lammps_mem_mb:.3g} |")
         lines.append("")
     path.write_text("\n".join(lines) + "\n")
     return path
@@ -615,6 +634,7 @@ def plot_tradeoff(rows: list[Row], path: Path, presets: dict[str, Row] | None = 
     """Error vs CPU time (Row.cost), one panel per metric; Pareto front drawn as a step line,
     guard stops as crosses on the panel's top edge, presets labelled on the front panel."""
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter
 
     metrics = [m for m in ERROR_LABELS
                if any(r.case == _case_of(m) for r in rows)]
@@ -663,6 +683,8 @@ def plot_tradeoff(rows: list[Row], path: Path, presets: dict[str, Row] | None = 
             ax.set_ylim(min(ys) / 2, max(ys) * 3)
         ax.set_xscale("log")
         ax.set_yscale("log")
+        for axis in (ax.xaxis, ax.yaxis):  # minor labels of a short log range overlap
+            axis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("CPU time of the run, 1 rank [s]")
         ax.set_ylabel("relative error")
         ax.set_title(ERROR_LABELS[m], fontsize=8)
