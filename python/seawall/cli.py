@@ -8,12 +8,17 @@ from pathlib import Path
 
 from seawall.foam.case import FoamError, FoamMissing
 from seawall.lammps import LammpsError
+from seawall.presets import PRESETS
 from seawall.resume import ResumeError
 from seawall.scene import SceneError, load_scene
 
 
 def _scene_with_overrides(args) -> "object":
     scene = load_scene(args.scene)
+    if getattr(args, "preset", None):  # first, so that an explicit --dx still wins
+        from seawall.presets import apply_preset
+
+        scene = apply_preset(scene, args.preset)
     changes = {}
     if args.dx is not None:
         changes["resolution.dx"] = args.dx
@@ -57,7 +62,7 @@ def _resume(args) -> int:
     from seawall.pipeline import Progress, resume_run
 
     clash = [flag for flag, v in (("SCENE", args.scene), ("--dx", args.dx), ("--t-end", args.t_end),
-                                  ("--out", args.out)) if v is not None]
+                                  ("--out", args.out), ("--preset", args.preset)) if v is not None]
     if clash:
         print(f"seawall run --resume: {', '.join(clash)} cannot be changed on a resume (it "
               "continues the run as run.json describes it)", file=sys.stderr)
@@ -124,6 +129,17 @@ def cmd_bench(args) -> int:
              **{k: v for k, v in (("steps", args.steps), ("paper_steps", args.paper_steps),
                                   ("warm", args.warm)) if v is not None})
         print(f"report: {Path(args.results or args.out or 'runs/perf') / 'perf.md'}")
+    elif args.what == "tradeoff":
+        from seawall.tradeoff import tradeoff
+
+        out = args.out or "runs/tradeoff"
+        results = args.results or ("results" if args.size == "full" else out)
+        paths, rows = tradeoff(args.size, out, results, workers=args.workers)
+        for r in rows:
+            print(f"{r.case:11s} H/dx {r.H_over_dx:4g} h/dx {r.h_over_dx:3g} {r.kernel:5s} "
+                  f"CFL {r.cfl:4g} Mach {r.mach:4g}  {r.status:6s} error {r.error():8.4g}  "
+                  f"CPU {r.cpu_time_s:7.1f} s  {r.particle_steps_per_s:9.3g} particle-steps/s")
+        print("\n".join(map(str, paths)))
     return 0
 
 
@@ -194,6 +210,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
     run.add_argument("--dx", type=float, help="particle spacing [m] (overrides resolution.dx)")
     run.add_argument("--t-end", type=float, help="simulated time [s] (overrides time.t_end)")
+    run.add_argument("--preset", choices=tuple(PRESETS),
+                     help="resolution and scheme from the trade study (seawall.presets; "
+                     "results/tradeoff.md): dx = geometry.ds / (H/dx), h/dx, kernel, CFL, Mach")
     run.add_argument("--out", help="run directory (default runs/<scene name>)")
     run.add_argument("--reduce", action="store_true", help="reduce the dumps after the run")
     run.add_argument("--plot", action="store_true", help="reduce and plot after the run")
@@ -222,8 +241,9 @@ def build_parser() -> argparse.ArgumentParser:
                      help="run only this case (repeatable)")
     val.set_defaults(func=cmd_validate)
 
-    bench = sub.add_parser("bench", help="benchmarks: envelope (stability map), perf (speed)")
-    bench.add_argument("what", choices=("envelope", "perf"))
+    bench = sub.add_parser("bench", help="benchmarks: envelope (stability map), perf (speed), "
+                           "tradeoff (speed vs accuracy, presets)")
+    bench.add_argument("what", choices=("envelope", "perf", "tradeoff"))
     bench.add_argument("--out", help="output directory (default runs/<what>)")
     bench.add_argument("--workers", type=int, default=2, help="runs at once (1 rank each)")
     bench.add_argument("--results", help="perf: where perf.md/perf.json go (default --out)")
@@ -233,6 +253,9 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--warm", type=float, help="perf: segments start at this time [s]")
     bench.add_argument("--reuse-warm", action="store_true",
                        help="perf: keep finished warm-up runs found in --out")
+    bench.add_argument("--size", choices=("quick", "full"), default="full",
+                       help="tradeoff: quick (2 dx levels, seconds) or full (~1000 CPU s, "
+                       "results to results/ unless --results)")
     bench.set_defaults(func=cmd_bench)
 
     foam = sub.add_parser("foam", help="the scene in OpenFOAM interFoam (VOF) -> results.h5 in "
