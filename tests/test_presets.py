@@ -67,7 +67,12 @@ def test_presets_are_the_points_the_measured_table_chose():
         assert f"| {name} | {p.H_over_dx:g} | {p.h_over_dx:g} | {p.kernel} |" in md
 
 
-def test_run_with_a_preset(tmp_path):
+def test_run_with_a_preset(tmp_path, monkeypatch):
+    from seawall import pipeline
+
+    # Progress binds sys.stderr when pipeline is first imported, which may be another test's
+    # closed capture stream
+    monkeypatch.setattr(pipeline, "Progress", lambda t_end: (lambda line: None))
     small = ROOT / "inputs" / "scenes" / "seawall_small.toml"
     out = tmp_path / "run"
     assert main(["run", str(small), "--preset", "draft", "--t-end", "0.05", "--np", "1",
