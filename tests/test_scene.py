@@ -391,3 +391,12 @@ def test_paddle_law_needs_amplitude_and_omega_together(paper_scene):
         paper_scene.replace({"paddle.omega": None})
     assert [p.field for p in info.value.problems] == ["paddle.omega"]
     assert "required with paddle.amplitude" in info.value.problems[0].rule
+
+
+def test_gauge_rate_is_only_checked_with_gauges(paper_scene):
+    """A run shorter than one gauge period is fine without gauges, refused with them."""
+    short = paper_scene.replace({"time.t_end": 0.01})
+    assert short.output.gauges is None
+    with pytest.raises(SceneError) as info:
+        short.replace({"output.gauges": [10.0]})
+    assert [p.field for p in info.value.problems] == ["output.gauge_rate"]

@@ -57,8 +57,9 @@ def write_run_json(scene: Scene, run_dir: Path) -> Path:
 class Progress:
     """Turns thermo lines into 'simulated time, steps/s, ETA' on a stream, every few seconds."""
 
-    def __init__(self, t_end: float, stream=sys.stderr, every: float = 5.0):
-        self.t_end, self.stream, self.every = t_end, stream, every
+    def __init__(self, t_end: float, stream=None, every: float = 5.0):
+        # None: sys.stderr as it is when the run starts (not when this module was imported)
+        self.t_end, self.stream, self.every = t_end, stream or sys.stderr, every
         self.start = time.perf_counter()
         self.last_print = -1e9
         self.columns: list[str] | None = None

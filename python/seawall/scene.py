@@ -751,7 +751,8 @@ def _validate(s: Scene) -> list[Problem]:
         else physics.sound_speed(V("fluid.v_max"), V("fluid.mach")),
         V("fluid.v_max"), V("time.cfl"))
     check("output.gauge_rate",
-          lambda: 1.0 / V("time.t_end") <= V("output.gauge_rate") <= 1.0 / dt(),
+          lambda: not V("output.gauges")  # without gauges the rate is not used
+          or 1.0 / V("time.t_end") <= V("output.gauge_rate") <= 1.0 / dt(),
           f"must be in [1/t_end, 1/dt] = [{_fmt(lambda: 1.0 / V('time.t_end'))}, "
           f"{_fmt(lambda: 1.0 / dt())}] Hz (at least one sample per run, at most one per step)",
           "time.t_end", *dt_deps)
