@@ -273,27 +273,23 @@ def front_position(run_dir: Path, scene: Scene) -> tuple[np.ndarray, np.ndarray]
     return t, x
 
 
-def dambreak_front(size: str, out_dir: Path) -> CaseReport:
-    scene = case_scene("front", "dambreak_martin_moyce", size)
-    dx = scene.resolution.dx
-    run_dir, wall = _run(scene, out_dir / "front")
-    a, g = scene.geometry.fill_length, scene.fluid.g
-    t, x = front_position(run_dir, scene)
-    T, Z = t * math.sqrt(2 * g / a), x / a
-    ref = data_rows("ocellaris_martin_moyce_table2_surge_front.csv")
+MARTIN_MOYCE = "ocellaris_martin_moyce_table2_surge_front.csv"
+
+
+def front_metric(T: np.ndarray, Z: np.ndarray) -> Metric:
+    """Mean relative error of the front Z = x/a against Martin & Moyce over T <= 3 (any code's
+    front series in their variables T = t sqrt(2g/a))."""
+    ref = data_rows(MARTIN_MOYCE)
     sel = ref[:, 0] <= 3.0
     Zs = np.interp(ref[sel, 0], T, Z)
     err = float(np.mean(np.abs(Zs - ref[sel, 1]) / ref[sel, 1]))
-    rep = CaseReport("front", "Dam-break surge front vs Martin & Moyce (1952)",
-                     "dambreak_martin_moyce.toml", dx, geometry.particle_counts(scene)["total"],
-                     wall, run_dir=run_dir)
-    rep.metrics.append(Metric("mean |Z - Z_exp| / Z_exp over T <= 3", 100 * err, "%", "<= 5 %",
-                              err <= 0.05))
-    rep.metrics.append(Metric("a / dx", a / dx, "-"))
-    import matplotlib.pyplot as plt
+    return Metric("mean |Z - Z_exp| / Z_exp over T <= 3", 100 * err, "%", "<= 5 %", err <= 0.05)
 
-    fig, ax = plt.subplots(figsize=(5.5, 4))
-    ax.plot(T, Z, label=f"SPH, a/dx = {a / dx:g}")
+
+def plot_front(ax, T: np.ndarray, Z: np.ndarray, label: str) -> None:
+    """The front series against Martin & Moyce on `ax` (axes, labels, legend)."""
+    ref = data_rows(MARTIN_MOYCE)
+    ax.plot(T, Z, label=label)
     ax.plot(ref[:, 0], ref[:, 1], "ko", label="Martin & Moyce (1952), n^2 = 2")
     ax.set_xlim(0, max(3.5, float(ref[:, 0].max())))
     ax.set_ylim(1, 4.5)
@@ -301,6 +297,24 @@ def dambreak_front(size: str, out_dir: Path) -> CaseReport:
     ax.set_ylabel("Z = x_front / a [-]")
     ax.legend()
     ax.grid(alpha=0.3)
+
+
+def dambreak_front(size: str, out_dir: Path) -> CaseReport:
+    scene = case_scene("front", "dambreak_martin_moyce", size)
+    dx = scene.resolution.dx
+    run_dir, wall = _run(scene, out_dir / "front")
+    a, g = scene.geometry.fill_length, scene.fluid.g
+    t, x = front_position(run_dir, scene)
+    T, Z = t * math.sqrt(2 * g / a), x / a
+    rep = CaseReport("front", "Dam-break surge front vs Martin & Moyce (1952)",
+                     "dambreak_martin_moyce.toml", dx, geometry.particle_counts(scene)["total"],
+                     wall, run_dir=run_dir)
+    rep.metrics.append(front_metric(T, Z))
+    rep.metrics.append(Metric("a / dx", a / dx, "-"))
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    plot_front(ax, T, Z, f"SPH, a/dx = {a / dx:g}")
     fig.tight_layout()
     rep.figures.append(out_dir / "front_martin_moyce.png")
     fig.savefig(rep.figures[-1], dpi=110)

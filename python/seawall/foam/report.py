@@ -33,7 +33,8 @@ from .. import geometry
 from ..plots import PAPER_TIMES
 from ..results import RunResults, read_results
 from ..scene import Scene, load_scene
-from ..validation import (SIZES, CaseReport, Metric, data_rows, first_rise, scene_file)
+from ..validation import (SIZES, CaseReport, Metric, data_rows, first_rise, front_metric,
+                          plot_front, scene_file)
 from ..validation import write_report as write_validation_report
 from . import case as fc
 
@@ -191,27 +192,15 @@ def referee_front(run_dir: Path, scene: Scene, figdir: Path) -> CaseReport:
     a, g = scene.geometry.fill_length, scene.fluid.g
     t, x = fc.front_series(run_dir, scene)
     T, Z = t * math.sqrt(2 * g / a), x / a
-    ref = data_rows("ocellaris_martin_moyce_table2_surge_front.csv")
-    sel = ref[:, 0] <= 3.0
-    Zs = np.interp(ref[sel, 0], T, Z)
-    err = float(np.mean(np.abs(Zs - ref[sel, 1]) / ref[sel, 1]))
     rep = CaseReport("vof_front", "VOF dam-break surge front vs Martin & Moyce (1952)",
                      "dambreak_martin_moyce.toml", scene.resolution.dx,
                      int(res.attrs["n_cells"]), float(res.attrs["wall_time_interfoam_s"]),
                      run_dir=run_dir)
-    rep.metrics.append(Metric("mean |Z - Z_exp| / Z_exp over T <= 3", 100 * err, "%", "<= 5 %",
-                              err <= 0.05))
+    rep.metrics.append(front_metric(T, Z))
     rep.metrics.append(Metric("a / cell", a / scene.resolution.dx, "-"))
     rep.notes.append("front: the alpha = 0.5 crossing along the bottom cell row")
     fig, ax = _fig(5.5, 4)
-    ax.plot(T, Z, label=f"interFoam, a/cell = {a / scene.resolution.dx:g}")
-    ax.plot(ref[:, 0], ref[:, 1], "ko", label="Martin & Moyce (1952), n^2 = 2")
-    ax.set_xlim(0, max(3.5, float(ref[:, 0].max())))
-    ax.set_ylim(1, 4.5)
-    ax.set_xlabel("T = t sqrt(2g/a) [-]")
-    ax.set_ylabel("Z = x_front / a [-]")
-    ax.legend()
-    ax.grid(alpha=0.3)
+    plot_front(ax, T, Z, f"interFoam, a/cell = {a / scene.resolution.dx:g}")
     rep.figures.append(_save(fig, figdir / "referee_front_martin_moyce.png"))
     return rep
 
