@@ -10,14 +10,10 @@ import pytest
 from seawall.validation import validate
 
 
-# the ci flume (16 m, 8.3k particles, 15 s) takes minutes on its own: `make bench` runs it
-DEFAULT_CASES = ("hydrostatic", "front", "p1", "goda_wall")
-
-
 @pytest.fixture(scope="module")
 def ci(tmp_path_factory):
     out = tmp_path_factory.mktemp("validation")
-    report, reports = validate("ci", out, cases=DEFAULT_CASES)
+    report, reports = validate("ci", out)
     return out, report, {r.name: r for r in reports}
 
 
@@ -29,10 +25,11 @@ def metric(rep, start: str):
 def test_report_and_summary_are_written(ci):
     out, report, reports = ci
     text = report.read_text()
-    for title in ("Hydrostatic tank", "surge front", "P1", "Goda", "Seawall vs Goda"):
+    for title in ("Hydrostatic tank", "surge front", "P1", "Goda", "Piston wavemaker",
+                  "Seawall vs Goda"):
         assert title in text
     summary = json.loads((out / "summary.json").read_text())
-    assert set(summary) == {*DEFAULT_CASES, "goda"}
+    assert set(summary) == {"hydrostatic", "front", "p1", "flume", "goda_wall", "goda"}
     for rep in reports.values():
         for fig in rep.figures:
             assert fig.stat().st_size > 10_000
@@ -68,15 +65,12 @@ def test_p1_reported_for_every_estimator(ci):
     assert min(m.value for m in rises) < 30.0
 
 
-@pytest.mark.slow
-def test_flume_gauges_see_the_paddle_waves(tmp_path):
+def test_flume_gauges_see_the_paddle_waves(ci):
     """At the ci size (h/dx = 15, H/dx = 2.3) the waves lose about half their height per
     wavelength to numerical dissipation (measured: -51, -78, -89 % at 1, 2, 3 L; the 5 %
     target is for the full size): stated bound, every gauge sees whole waves, heights fall
     with distance, and the first gauge keeps more than 30 % of the target height."""
-    report, reports = validate("ci", tmp_path, cases=("flume",))
-    assert "Piston wavemaker" in report.read_text()
-    heights = [m for m in reports[0].metrics if m.name.startswith("H at ")]
+    heights = [m for m in ci[2]["flume"].metrics if m.name.startswith("H at ")]
     assert len(heights) == 3
     assert all(int(m.name.split("mean of ")[1].split()[0]) >= 2 for m in heights)
     values = [m.value for m in heights]
