@@ -284,18 +284,13 @@ def check_layout(path) -> list[str]:
             for name in ("step", "x_commanded", "x_measured", "v_measured"):
                 if f[f"paddle/{name}"].shape != (npd,):
                     problems.append(f"/paddle/{name} shape mismatch with /paddle/time")
-            ns, nx = f["surface/time"].shape[0], f["surface/x"].shape[0]
-            if f["surface/eta"].shape != (ns, nx):
-                problems.append(f"/surface/eta shape {f['surface/eta'].shape}, "
-                                f"expected {(ns, nx)}")
-            if f["surface/step"].shape != (ns,):
-                problems.append("/surface/step shape mismatch with /surface/time")
-            ng, nx = f["gauges/time"].shape[0], f["gauges/x"].shape[0]
-            if f["gauges/eta"].shape != (ng, nx):
-                problems.append(f"/gauges/eta shape {f['gauges/eta'].shape}, "
-                                f"expected {(ng, nx)}")
-            if f["gauges/step"].shape != (ng,):
-                problems.append("/gauges/step shape mismatch with /gauges/time")
+            for g in ("surface", "gauges"):  # both: time, step, x and eta [time, x]
+                nt, nx = f[f"{g}/time"].shape[0], f[f"{g}/x"].shape[0]
+                if f[f"{g}/eta"].shape != (nt, nx):
+                    problems.append(f"/{g}/eta shape {f[f'{g}/eta'].shape}, "
+                                    f"expected {(nt, nx)}")
+                if f[f"{g}/step"].shape != (nt,):
+                    problems.append(f"/{g}/step shape mismatch with /{g}/time")
     return problems
 
 
