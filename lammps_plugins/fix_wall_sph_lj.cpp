@@ -10,11 +10,13 @@
 
    D [length^2/time^2] (Monaghan: D ~ 5 g H), p1 > p2 > 0, r0 [length].
    The force on a fluid particle is its mass times the bracket, so heavy
-   and light fluids are held alike. Each pair is found from the fluid side
-   of a full neighbor list and only owned fluid atoms get a force, so the
-   result does not depend on the number of MPI ranks. Boundary atoms feel
-   no force (they are fixed or moved by a prescribed law); the force the
-   fluid exerts on the boundary group is tallied as a global vector.
+   and light fluids are held alike. The pairs come from a half neighbor
+   list (a copy of the pair style's: no list of its own to build) and the
+   force is added before the reverse communication (pre_reverse), so a
+   force put on a ghost fluid atom reaches its owner with the pair forces.
+   Boundary atoms feel no force (they are fixed or moved by a prescribed
+   law); the force the fluid exerts on the boundary group is tallied as a
+   global vector.
 
    Energy: phi(r) = m_i D [((r0/r)^p1 - 1)/p1 - ((r0/r)^p2 - 1)/p2],
    zero at r0, so F = -dphi/dr along r_ik.
@@ -78,7 +80,9 @@ FixWallSPHLJ::FixWallSPHLJ(LAMMPS *lmp, int narg, char **arg) :
   extscalar = 1;
   extvector = 1;
   energy_global_flag = 1;
-  virial_global_flag = virial_peratom_flag = 1;
+  // global virial only: a pair whose fluid atom is a ghost here is tallied on this rank,
+  // and fix per-atom virials are not reverse-communicated
+  virial_global_flag = 1;
   respa_level_support = 0;
   dynamic_group_allow = 1;
 
@@ -100,8 +104,8 @@ FixWallSPHLJ::~FixWallSPHLJ()
 int FixWallSPHLJ::setmask()
 {
   int mask = 0;
-  mask |= POST_FORCE;
-  mask |= MIN_POST_FORCE;
+  mask |= PRE_REVERSE;
+  mask |= MIN_PRE_REVERSE;
   return mask;
 }
 
@@ -134,7 +138,8 @@ void FixWallSPHLJ::init()
                "hybrid/overlay with zero)", style, r0, std::sqrt(force->pair->cutsq[it][jt]), it,
                jt);
 
-  neighbor->add_request(this, NeighConst::REQ_FULL);
+  // a half list like the pair style's is a copy of it, not a second build
+  neighbor->add_request(this);
 }
 
 void FixWallSPHLJ::init_list(int /*id*/, NeighList *ptr)
@@ -144,20 +149,15 @@ void FixWallSPHLJ::init_list(int /*id*/, NeighList *ptr)
 
 /* ---------------------------------------------------------------------- */
 
-void FixWallSPHLJ::setup(int vflag)
+void FixWallSPHLJ::setup_pre_reverse(int eflag, int vflag)
 {
   cache_stale = 1;    // setup rebuilt the lists (atoms may have been sorted or migrated)
-  post_force(vflag);
-}
-
-void FixWallSPHLJ::min_setup(int vflag)
-{
-  cache_stale = 1;
-  post_force(vflag);
+  pre_reverse(eflag, vflag);
 }
 
 /* ----------------------------------------------------------------------
-   collect the owned-fluid / boundary pairs of the full list within r0 + skin
+   collect the fluid / boundary pairs of the half list within r0 + skin,
+   stored fluid atom first
 ------------------------------------------------------------------------- */
 
 void FixWallSPHLJ::cache_pairs()
@@ -174,23 +174,32 @@ void FixWallSPHLJ::cache_pairs()
   npairs = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
+    const int ifluid = mask[i] & groupbit, ibound = mask[i] & bgroupbit;
+    if (!ifluid && !ibound) continue;
     int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & bgroupbit)) continue;
-      const double delx = x[i][0] - x[j][0];
-      const double dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
+      int a, b;    // fluid, boundary
+      if (ifluid && (mask[j] & bgroupbit)) {
+        a = i;
+        b = j;
+      } else if (ibound && (mask[j] & groupbit)) {
+        a = j;
+        b = i;
+      } else
+        continue;
+      const double delx = x[a][0] - x[b][0];
+      const double dely = x[a][1] - x[b][1];
+      const double delz = x[a][2] - x[b][2];
       if (delx * delx + dely * dely + delz * delz >= rcsq) continue;
       if (npairs == maxpairs) {
         maxpairs = maxpairs ? 2 * maxpairs : 1024;
         memory->grow(pair_i, maxpairs, "wall/sph/lj:pair_i");
         memory->grow(pair_j, maxpairs, "wall/sph/lj:pair_j");
       }
-      pair_i[npairs] = i;
-      pair_j[npairs] = j;
+      pair_i[npairs] = a;
+      pair_j[npairs] = b;
       npairs++;
     }
   }
@@ -199,20 +208,25 @@ void FixWallSPHLJ::cache_pairs()
   cache_stale = 0;
 }
 
-void FixWallSPHLJ::min_post_force(int vflag)
+void FixWallSPHLJ::min_pre_reverse(int eflag, int vflag)
 {
-  post_force(vflag);
+  pre_reverse(eflag, vflag);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixWallSPHLJ::post_force(int vflag)
+void FixWallSPHLJ::pre_reverse(int /*eflag*/, int vflag)
 {
   double **x = atom->x;
   double **f = atom->f;
   int *type = atom->type;
   double *mass = atom->mass;
   double *rmass = atom->rmass;
+  const int nlocal = atom->nlocal;
+  // newton_pair on: each pair is in one rank's half list, a force on a ghost fluid atom is
+  // sent to its owner by the reverse communication that follows; off: a pair with a ghost
+  // is on both ranks' lists and only the owner of the fluid atom acts on it
+  const int newton_pair = force->newton_pair;
 
   v_init(vflag);
   for (int k = 0; k < 5; k++) local_acc[k] = 0.0;
@@ -228,6 +242,7 @@ void FixWallSPHLJ::post_force(int vflag)
   for (int n = 0; n < npairs; n++) {
     const int i = pair_i[n];
     const int j = pair_j[n];
+    if (!newton_pair && i >= nlocal) continue;
     const double mi = rmass ? rmass[i] : mass[type[i]];
     const double delx = x[i][0] - x[j][0];
     const double dely = x[i][1] - x[j][1];
@@ -253,9 +268,13 @@ void FixWallSPHLJ::post_force(int vflag)
     local_acc[3] -= fz;
     local_acc[4] += 1.0;
 
-    if (evflag) {
-      double v[6] = {delx * fx, dely * fy, delz * fz, delx * fy, delx * fz, dely * fz};
-      v_tally(i, v);
+    if (vflag_global) {
+      virial[0] += delx * fx;
+      virial[1] += dely * fy;
+      virial[2] += delz * fz;
+      virial[3] += delx * fy;
+      virial[4] += delx * fz;
+      virial[5] += dely * fz;
     }
   }
 

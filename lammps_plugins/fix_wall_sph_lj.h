@@ -23,10 +23,9 @@ class FixWallSPHLJ : public Fix {
   int setmask() override;
   void init() override;
   void init_list(int, class NeighList *) override;
-  void setup(int) override;
-  void min_setup(int) override;
-  void post_force(int) override;
-  void min_post_force(int) override;
+  void setup_pre_reverse(int, int) override;
+  void pre_reverse(int, int) override;
+  void min_pre_reverse(int, int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
 

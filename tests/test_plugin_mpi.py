@@ -32,8 +32,11 @@ def run_pair(tmp_path: Path, script: Path, variables: dict, split_var: str | Non
 
 
 @pytest.mark.mpi
-def test_wall_only_same_positions_on_1_and_2_ranks(tmp_path):
-    runs = run_pair(tmp_path, INPUTS / "wall_mpi.in", {})
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_wall_only_same_positions_on_1_and_2_ranks(tmp_path, newton):
+    # newton on: a pair with a ghost fluid atom is on one rank, its force reverse-communicated;
+    # off: on both ranks, and only the fluid atom's owner acts on it
+    runs = run_pair(tmp_path, INPUTS / "wall_mpi.in", {"newton": newton})
     (s1, e1), (s2, e2) = runs[1], runs[2]
     np.testing.assert_array_equal(s1[:, 2:], s2[:, 2:])
     fluid = s2[:, 3] > 0.01
