@@ -1,7 +1,7 @@
 """Synthetic LAMMPS dumps and run directories for the reduction, results and plot tests.
 
-The files follow the run side's contract: text ``ITEM:`` dumps with the columns
-``id type x y z vx vy vz c_rho``, a ``paddle.dat`` in fix ave/time format and a ``run.json``
+The files follow the run side's contract: text ``ITEM:`` dumps with the snapshot columns
+``id type x y z vx vy vz c_rho`` (or the wall dump's :data:`WALL_COLUMNS`), a ``paddle.dat`` in fix ave/time format and a ``run.json``
 with the ``derived`` keys the reduction reads.  SI units throughout.
 """
 
@@ -18,6 +18,7 @@ from seawall.paddle import paddle_position
 from seawall.physics import hydrostatic_density
 
 COLUMNS = ("id", "type", "x", "y", "z", "vx", "vy", "vz", "c_rho")
+WALL_COLUMNS = ("id", "type", "x", "y", "z", "c_rho")  # inputs/wave.in's near-wall dump
 
 # A small run-like parameter set: dx = 0.02 m, h = 1.3 dx, support 2h = 0.052 m.
 PARAMS = dict(dx=0.02, h=0.026, rho0=1000.0, c0=30.0, gamma=7.0, g=9.81, dt=1e-4,
@@ -49,24 +50,22 @@ def concat(*parts):
 
 
 def frame_text(step, atoms, box_lo=(0.0, 0.0, -0.01), box_hi=(4.0, 1.0, 0.01),
-               fmt="%.10g"):
-    """One dump frame as text; atoms: dict with x, y, rho and optional type, vx, vy."""
+               fmt="%.10g", columns=COLUMNS):
+    """One dump frame as text; atoms: dict with x, y, rho and optional id, type, vx, vy;
+    `columns` a subset of COLUMNS in any order."""
     n = len(atoms["x"])
-    cols = np.zeros((n, len(COLUMNS)))
-    cols[:, 0] = np.arange(1, n + 1) if "id" not in atoms else atoms["id"]
-    cols[:, 1] = atoms.get("type", np.ones(n))
-    cols[:, 2] = atoms["x"]
-    cols[:, 3] = atoms["y"]
-    cols[:, 5] = atoms.get("vx", np.zeros(n))
-    cols[:, 6] = atoms.get("vy", np.zeros(n))
-    cols[:, 8] = atoms["rho"]
+    values = {"id": atoms.get("id", np.arange(1, n + 1)), "type": atoms.get("type", np.ones(n)),
+              "x": atoms["x"], "y": atoms["y"], "z": np.zeros(n),
+              "vx": atoms.get("vx", np.zeros(n)), "vy": atoms.get("vy", np.zeros(n)),
+              "vz": np.zeros(n), "c_rho": atoms["rho"]}
+    cols = np.column_stack([values[c] for c in columns]) if n else np.zeros((0, len(columns)))
     head = (f"ITEM: TIMESTEP\n{int(step)}\nITEM: NUMBER OF ATOMS\n{n}\n"
             f"ITEM: BOX BOUNDS pp pp pp\n"
             + "".join(f"{lo:.16g} {hi:.16g}\n" for lo, hi in zip(box_lo, box_hi))
-            + "ITEM: ATOMS " + " ".join(COLUMNS) + "\n")
+            + "ITEM: ATOMS " + " ".join(columns) + "\n")
     buf = io.StringIO()
     if n:
-        np.savetxt(buf, cols, fmt=["%d", "%d"] + [fmt] * (len(COLUMNS) - 2))
+        np.savetxt(buf, cols, fmt=["%d" if c in ("id", "type") else fmt for c in columns])
     return head + buf.getvalue()
 
 

@@ -3,11 +3,13 @@
 import gzip
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from dumps import PARAMS, concat, lattice, probe_heights, write_dump, write_run_dir
+from dumps import (COLUMNS, PARAMS, WALL_COLUMNS, concat, lattice, probe_heights, write_dump,
+                   write_run_dir)
 from seawall import reduce as red
 from seawall.reduce import LammpsDump, WallPressure, still_water_wall_kernel_sum
 
@@ -456,6 +458,24 @@ def test_reduce_run_in_two_processes_matches_serial(tmp_path):
     two = read_results(red.reduce_run(tmp_path / "a", tmp_path / "two.h5", n_workers=2))
     for key in ("wall/pressure_shepard", "wall/force_alpha", "wall/valid", "wall/time"):
         np.testing.assert_array_equal(one[key], two[key])
+
+
+def test_wall_dump_columns_of_wave_in_reduce_like_the_snapshot_columns(tmp_path):
+    """wave.in's near-wall dump (WALL_COLUMNS) and a dump with every column give the same
+    pressures: the reader picks the columns by name."""
+    import re
+
+    wave_in = (Path(__file__).parents[1] / "inputs" / "wave.in").read_text()
+    (line,) = re.findall(r"^dump +wall .*$", wave_in, re.M)
+    assert tuple(line.split()[6:]) == WALL_COLUMNS
+    atoms = lattice(n_columns=4)
+    out = {}
+    for name, cols in (("wide", COLUMNS), ("wall", WALL_COLUMNS)):
+        path = write_dump(tmp_path / f"{name}.lammpstrj", [(0, atoms), (50, atoms)],
+                          columns=cols)
+        out[name] = wall_pressure(path).run().results.pressure_shepard
+    assert np.isfinite(out["wall"]).any()
+    np.testing.assert_array_equal(out["wide"], out["wall"])
 
 
 def test_lammps_header_variants(tmp_path):
