@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from seawall.cli import main
+from seawall.cli import build_parser, main
 
 PAPER = str(Path(__file__).parents[1] / "inputs" / "scenes" / "seawall_paper.toml")
 
@@ -41,3 +41,11 @@ def test_prepare_writes_run_json_with_scene_and_versions(tmp_path):
 def test_missing_run_dir_is_a_clear_error(tmp_path, capsys):
     assert main(["reduce", str(tmp_path / "nothing")]) == 4
     assert str(tmp_path / "nothing") in capsys.readouterr().err
+
+
+def test_validate_offers_every_validation_case():
+    from seawall.validation import CASES
+
+    (val,) = [a for a in build_parser()._subparsers._group_actions[0].choices["validate"]._actions
+              if a.dest == "case"]
+    assert set(val.choices) == set(CASES)

@@ -101,8 +101,10 @@ def cmd_vars(args) -> int:
 def cmd_validate(args) -> int:
     from seawall.validation import validate
 
-    report, reports = validate(args.size, args.out, tuple(args.case) if args.case else None
-                               or ("hydrostatic", "front", "p1"))
+    if args.case:
+        report, reports = validate(args.size, args.out, tuple(args.case))
+    else:
+        report, reports = validate(args.size, args.out)
     for rep in reports:
         for m in rep.metrics:
             flag = "" if m.passed is None else ("  ok" if m.passed else "  MISSED")
@@ -237,7 +239,8 @@ def build_parser() -> argparse.ArgumentParser:
     val.add_argument("--size", choices=("ci", "full"), default="ci",
                      help="ci: coarse, minutes; full: the documented numbers")
     val.add_argument("--out", default="runs/validation", help="output directory")
-    val.add_argument("--case", action="append", choices=("hydrostatic", "front", "p1"),
+    val.add_argument("--case", action="append",
+                     choices=("hydrostatic", "front", "p1", "flume", "goda_wall"),
                      help="run only this case (repeatable)")
     val.set_defaults(func=cmd_validate)
 
