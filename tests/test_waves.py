@@ -70,3 +70,24 @@ def test_group_velocity_limits_and_definition():
     assert group_velocity(200.0, 0.5) == pytest.approx(math.sqrt(9.80665 * 0.5), rel=1e-3)
     k = wavenumber(1.0, 50.0)
     assert group_velocity(1.0, 50.0) == pytest.approx(0.5 * (2 * math.pi / 1.0) / k, rel=1e-9)
+
+
+def test_viscous_decay_length_is_lamb_decay_at_the_group_velocity():
+    T, h, nu = 1.6, 0.5, 0.01
+    k = waves.wavenumber(T, h)
+    ell = waves.viscous_decay_length(nu, T, h)
+    # a(t) = exp(-2 nu k^2 t) after the train has travelled x = c_g t
+    t = 3.0
+    assert math.exp(-waves.group_velocity(T, h) * t / ell) == pytest.approx(
+        math.exp(-2 * nu * k * k * t), rel=1e-12)
+    assert waves.viscous_decay_length(2 * nu, T, h) == pytest.approx(ell / 2, rel=1e-12)
+    with pytest.raises(ValueError, match="nu = 0"):
+        waves.viscous_decay_length(0.0, T, h)
+
+
+def test_artificial_viscosity_as_shear_viscosity():
+    from seawall.physics import artificial_viscosity_nu
+
+    # Monaghan (2005): nu = alpha c h / (2 (d + 2)): 1/8 in 2D, 1/10 in 3D
+    assert artificial_viscosity_nu(0.1, 22.0, 0.08) == pytest.approx(0.1 * 22 * 0.08 / 8)
+    assert artificial_viscosity_nu(0.1, 22.0, 0.08, dim=3) == pytest.approx(0.1 * 22 * 0.08 / 10)

@@ -45,3 +45,11 @@ def sound_speed(v_max: float, mach: float) -> float:
 def cfl_time_step(h: float, c0: float, v_max: float, cfl: float) -> float:
     """CFL-limited step dt = CFL h / (c0 + v_max) [s], h the smoothing length (support 2h)."""
     return cfl * h / (c0 + v_max)
+
+
+def artificial_viscosity_nu(alpha: float, c0: float, support: float, dim: int = 2) -> float:
+    """Shear viscosity [m^2/s] Monaghan's artificial viscosity acts like in the continuum limit,
+    nu = alpha c0 h_mu / (2 (dim + 2)) (Monaghan 2005, Rep. Prog. Phys. 68, 1703, sec. 4.2),
+    h_mu the length in mu_ij = h_mu v_ij.r_ij / (r^2 + 0.01 h_mu^2): the kernel support for
+    LAMMPS' pair sph/taitwater (and our cubic pair), which take the support as "h"."""
+    return alpha * c0 * support / (2.0 * (dim + 2))

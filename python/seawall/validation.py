@@ -36,7 +36,7 @@ from seawall.reduce import WALL_DUMP, find_dump, reduce_run
 from seawall.results import read_results
 from seawall.runtime import repo_root
 from seawall.scene import Scene, derived, load_scene, paddle_motion
-from seawall import geometry, waves
+from seawall import geometry, physics, waves
 
 # particle spacing [m] per case and size; "full" gives the documented numbers
 SIZES = {
@@ -232,6 +232,11 @@ def _hydrostatic_one(rep: CaseReport | None, scene: Scene, size: str, out_dir: P
     last = ke[tt >= 0.8 * t_end].mean()
     rep.metrics.append(Metric(f"{tp}kinetic energy, mean of the last 20 % / first 20 % of the "
                               "run", float(last / first), "-", "< 1 (decays)", bool(last < first)))
+    # what is left, as a speed: KE = m N v_rms^2 / 2 over the fluid particles
+    n_fluid = geometry.particle_counts(scene)["fluid"]
+    v_rms = math.sqrt(2.0 * last / (d["mass"] * n_fluid))
+    rep.metrics.append(Metric(f"{tp}rms fluid speed over the last 20 % of the run / sqrt(g H)",
+                              v_rms / math.sqrt(scene.fluid.g * H), "-"))
     for k, r in enumerate(layering_profile(run_dir, scene, float(tt[-1]) - window), start=1):
         rep.metrics.append(Metric(f"{tp}layering: particle p / rho g (H - z) in column {k} from "
                                   "the wall (2h above the bed to 2h below the surface)", r, "-"))
@@ -417,8 +422,15 @@ def gauge_windows(scene: Scene) -> list[tuple[float, float]]:
             for x in scene.output.gauges]
 
 
-def flume(size: str, out_dir: Path, treatment: str = "lj") -> CaseReport:
-    scene = case_scene("flume", "flume_biesel", size).replace({"walls.treatment": treatment})
+def flume(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS) -> CaseReport:
+    rep = None
+    for treatment in treatments:
+        scene = case_scene("flume", "flume_biesel", size).replace({"walls.treatment": treatment})
+        rep = _flume_one(rep, scene, out_dir, treatment)
+    return rep
+
+
+def _flume_one(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str) -> CaseReport:
     p, g = scene.paddle, scene.geometry
     tp = _tprefix(treatment)
     run_dir, wall = _run(scene, out_dir / _tname("flume", treatment))
@@ -426,17 +438,23 @@ def flume(size: str, out_dir: Path, treatment: str = "lj") -> CaseReport:
     t, eta = np.asarray(res["gauges/time"]), np.asarray(res["gauges/eta"])
     depth = float(geometry.still_water_depth(scene, g.x0))
     L = waves.wavelength(p.period, depth, scene.fluid.g)
-    rep = CaseReport("flume", "Piston wavemaker flume: wave height at 1-3 wavelengths vs the "
-                     "Biesel target", "flume_biesel.toml", scene.resolution.dx,
-                     geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    if rep is None:
+        rep = CaseReport("flume", "Piston wavemaker flume: wave height at 1-3 wavelengths vs the "
+                         "Biesel target", "flume_biesel.toml", scene.resolution.dx,
+                         geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    else:
+        rep.wall_time = (rep.wall_time or 0.0) + wall
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(len(scene.output.gauges), 1, figsize=(7, 6), sharex=True)
+    measured = []  # (x [m], mean H [m]) of the gauges that saw waves
     for k, (x, (t0, t1)) in enumerate(zip(scene.output.gauges, gauge_windows(scene))):
         n_l = (x - g.x0) / L
         heights = wave_heights(t, eta[:, k], t0, t1) if t1 > t0 else np.zeros(0)
         waves_in = len(heights)
         mean_h = float(np.mean(heights)) if waves_in else float("nan")
+        if waves_in:
+            measured.append((x, mean_h))
         err = mean_h / p.wave_height - 1.0
         target = "within 5 %" if n_l > 1.5 else ""
         rep.metrics.append(Metric(f"{tp}H at {n_l:.2f} L (x = {x:g} m) / H_target - 1, mean of "
@@ -458,12 +476,43 @@ def flume(size: str, out_dir: Path, treatment: str = "lj") -> CaseReport:
     rep.figures.append(out_dir / _tname("flume_gauges", treatment, ".png"))
     fig.savefig(rep.figures[-1], dpi=110)
     plt.close(fig)
-    rep.metrics.append(Metric("h / dx", depth / scene.resolution.dx, "-"))
-    rep.metrics.append(Metric("H / dx", p.wave_height / scene.resolution.dx, "-"))
+    rep.metrics += _flume_decay(scene, measured, depth, L, tp)
+    if treatment == TREATMENTS[0]:
+        rep.metrics.append(Metric("h / dx", depth / scene.resolution.dx, "-"))
+        rep.metrics.append(Metric("H / dx", p.wave_height / scene.resolution.dx, "-"))
     rep.notes.append(f"{treatment}: H/L = {p.wave_height / L:.4f}, kh = {2 * math.pi / L * depth:.3f}, "
                      f"paddle stroke S = {2 * paddle_motion(scene)[0]:.4f} m (Biesel), "
-                     f"alpha = {scene.fluid.alpha:g}")
+                     f"alpha = {scene.fluid.alpha:g}, {geometry.particle_counts(scene)['total']} "
+                     f"particles, run in {run_dir} ({wall:.0f} s)")
     return rep
+
+
+def _flume_decay(scene: Scene, measured: list, depth: float, L: float, tp: str) -> list[Metric]:
+    """Why the waves shrink along the flume: the amplitude decay fitted over the gauges, as the
+    viscosity that would cause it (Lamb's bulk decay), next to the viscosity Monaghan's
+    artificial viscosity amounts to at this resolution and the one the 5 % target allows."""
+    if len(measured) < 2:
+        return []
+    d = derived(scene)
+    p, grav = scene.paddle, scene.fluid.g
+    x, height = np.array(measured).T
+    slope = float(np.polyfit(x, np.log(height), 1)[0])  # d ln H / dx [1/m]
+    nu_av = physics.artificial_viscosity_nu(scene.fluid.alpha, d["c0"], d["cutoff"])
+    l_av = waves.viscous_decay_length(nu_av, p.period, depth, grav)
+    # nu is inversely proportional to the decay length: scale from the AV's
+    out = [Metric(f"{tp}measured height ratio per wavelength, exp(L d ln H / dx) fitted over "
+                  f"{len(x)} gauges", math.exp(slope * L), "-", "(>= 0.983 for the target)")]
+    if slope < 0:
+        out.append(Metric(f"{tp}equivalent viscosity of that decay (Lamb: H ~ exp(-2 nu k^2 x / "
+                          "c_g))", nu_av * l_av * -slope, "m^2/s"))
+    out.append(Metric(f"{tp}artificial viscosity as a shear viscosity, alpha c0 h_support / 8",
+                      nu_av, "m^2/s"))
+    out.append(Metric(f"{tp}its bulk decay alone: height ratio per wavelength",
+                      math.exp(-L / l_av), "-"))
+    x3 = 3.0 * L
+    out.append(Metric(f"{tp}viscosity that loses 5 % over 3 L (the target at 3 L)",
+                      nu_av * l_av * -math.log(0.95) / x3, "m^2/s"))
+    return out
 
 
 # ------------------------------------------------------------------------------------------
@@ -638,9 +687,34 @@ def write_report(reports: list[CaseReport], path: Path, size: str) -> Path:
     return path
 
 
+EARLIER_NOTE = "(from an earlier `seawall validate` call into this directory)"
+
+
+def _summary(rep: CaseReport) -> dict:
+    return {"title": rep.title, "scene": rep.scene, "dx": rep.dx, "particles": rep.particles,
+            "wall_time_s": rep.wall_time, "metrics": [m.__dict__ for m in rep.metrics],
+            "notes": rep.notes, "figures": [Path(f).name for f in rep.figures]}
+
+
+def _from_summary(name: str, entry: dict, out_dir: Path) -> CaseReport | None:
+    """A CaseReport of an earlier call's summary.json entry (None if that entry predates
+    the title/scene/figures fields or a figure is gone)."""
+    if not {"title", "scene", "figures"} <= set(entry):
+        return None
+    figures = [out_dir / f for f in entry["figures"]]
+    if not all(f.is_file() for f in figures):
+        return None
+    return CaseReport(name, entry["title"], entry["scene"], entry["dx"], entry["particles"],
+                      entry["wall_time_s"], [Metric(**m) for m in entry["metrics"]], figures,
+                      notes=list(entry["notes"]))
+
+
 def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
              cases: tuple[str, ...] = tuple(CASES)) -> tuple[Path, list[CaseReport]]:
-    """Run the cases at `size`, write report.md + PNGs + summary.json into out_dir."""
+    """Run the cases at `size`, write report.md + PNGs + summary.json into out_dir.
+
+    Cases not run by this call but in out_dir's summary.json from an earlier call at the same
+    size stay in the report (marked as such): a full-size report can be built case by case."""
     if size not in SIZES:
         raise ValueError(f"size = {size!r} must be one of {sorted(SIZES)}")
     unknown = [c for c in cases if c not in CASES]
@@ -648,15 +722,28 @@ def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
         raise ValueError(f"unknown validation case(s) {unknown}; known: {sorted(CASES)}")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    reports = []
-    for name in cases:
-        start = time.perf_counter()
-        rep = CASES[name](size, out_dir)
-        rep.wall_time = time.perf_counter() - start
-        reports.append(rep)
-    reports.append(goda_reference())
-    summary = {r.name: {"dx": r.dx, "particles": r.particles, "wall_time_s": r.wall_time,
-                        "metrics": [m.__dict__ for m in r.metrics], "notes": r.notes}
-               for r in reports}
-    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    earlier = {}
+    summary_path = out_dir / "summary.json"
+    if summary_path.is_file():
+        old = json.loads(summary_path.read_text())
+        if old.get("_size") == size:
+            earlier = {k: v for k, v in old.items() if k in CASES}
+    reports = {}
+    for name in CASES:
+        if name in cases:
+            start = time.perf_counter()
+            rep = CASES[name](size, out_dir)
+            rep.wall_time = time.perf_counter() - start
+        elif name in earlier:
+            rep = _from_summary(name, earlier[name], out_dir)
+            if rep is None:
+                continue
+            if EARLIER_NOTE not in rep.notes:
+                rep.notes.append(EARLIER_NOTE)
+        else:
+            continue
+        reports[name] = rep
+    reports = list(reports.values()) + [goda_reference()]
+    summary = {"_size": size, **{r.name: _summary(r) for r in reports}}
+    summary_path.write_text(json.dumps(summary, indent=2) + "\n")
     return write_report(reports, out_dir / "report.md", size), reports

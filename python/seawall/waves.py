@@ -39,6 +39,18 @@ def group_velocity(period: float, depth: float, g: float = STANDARD_GRAVITY) -> 
     return 0.5 * (1.0 + kh2 / math.sinh(kh2)) * (2.0 * math.pi / period) / k
 
 
+def viscous_decay_length(nu: float, period: float, depth: float,
+                         g: float = STANDARD_GRAVITY) -> float:
+    """Distance [m] over which a progressive wave's amplitude falls by 1/e in a fluid of
+    kinematic viscosity nu [m^2/s]: Lamb (1932, sec. 348) a ~ exp(-2 nu k^2 t), carried at the
+    group velocity, a ~ exp(-x / l) with l = c_g / (2 nu k^2) (bulk dissipation only; no
+    bottom boundary layer)."""
+    if nu <= 0:
+        raise ValueError(f"nu = {nu} m^2/s must be > 0")
+    k = wavenumber(period, depth, g)
+    return group_velocity(period, depth, g) / (2.0 * nu * k * k)
+
+
 def piston_height_to_stroke(k: float, depth: float) -> float:
     """Biesel transfer function of a piston wavemaker: H / S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh),
     S the full stroke (twice the piston amplitude)."""
