@@ -283,6 +283,9 @@ def _copy(src: Path, run_dir: Path, name: str = "wave.in") -> Path:
 def _full(scene, restart, step, steps, run_dir, *, ranks, balance=1, tune=None, overrides=None):
     """wave.in resumed from `restart` (step `step`) for `steps` steps."""
     run_dir.mkdir(parents=True, exist_ok=True)
+    # a resumed wave.in appends to its dumps: start each segment without an earlier call's
+    for old in [*run_dir.glob("dump.*.lammpstrj*"), run_dir / "paddle.dat"]:
+        old.unlink(missing_ok=True)
     shutil.copyfile(restart, run_dir / restart.name)
     script = tuned_input(run_dir / "wave.in", **(tune or {}))
     write_run_json(scene, run_dir)
@@ -483,22 +486,33 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
         base = out_dir / f"dx{dx:g}"
         log(f"perf: dx = {dx:g} m, {n} particles: warm-up to {warm:g} s on {warm_ranks} rank(s)")
         restart, step, warm_run = _warm_up(scene, base / "warm", warm, warm_ranks, reuse_warm)
-        segs = {}
-        segs["full_1"] = _segment("full, 1 rank", dx, 1, "rcb",
-                                  _full(scene, restart, step, steps, base / "full_1", ranks=1),
-                                  base / "full_1")
-        builds = segs["full_1"].neighbor_builds or 1
-        every = max(1, round(steps / builds))
-        segs["pair_1"] = _segment("pair-only, 1 rank", dx, 1, "brick",
-                                  _pair_only(scene, restart, steps, every, base / "pair_1"),
-                                  base / "pair_1")
-        segs["pair_1"].extra["neigh_every"] = every
-        segs["full_2_rcb"] = _segment(f"full, {RANKS} ranks, rcb", dx, RANKS, "rcb",
-                                      _full(scene, restart, step, steps, base / "full_2_rcb",
-                                            ranks=RANKS), base / "full_2_rcb")
-        segs["full_2_brick"] = _segment(f"full, {RANKS} ranks, brick", dx, RANKS, "brick",
-                                        _full(scene, restart, step, steps, base / "full_2_brick",
-                                              ranks=RANKS, balance=0), base / "full_2_brick")
+        # every segment `repeats` times, interleaved, the fastest kept: a 3000-step segment
+        # lasts seconds, and one burst of other work on a 2-core machine moves a single run
+        segs, history = {}, {}
+        for _ in range(repeats):
+            got = {}
+            got["full_1"] = _segment("full, 1 rank", dx, 1, "rcb",
+                                     _full(scene, restart, step, steps, base / "full_1",
+                                           ranks=1), base / "full_1")
+            builds = got["full_1"].neighbor_builds or 1
+            every = max(1, round(steps / builds))
+            got["pair_1"] = _segment("pair-only, 1 rank", dx, 1, "brick",
+                                     _pair_only(scene, restart, steps, every, base / "pair_1"),
+                                     base / "pair_1")
+            got["pair_1"].extra["neigh_every"] = every
+            got["full_2_rcb"] = _segment(f"full, {RANKS} ranks, rcb", dx, RANKS, "rcb",
+                                         _full(scene, restart, step, steps, base / "full_2_rcb",
+                                               ranks=RANKS), base / "full_2_rcb")
+            got["full_2_brick"] = _segment(f"full, {RANKS} ranks, brick", dx, RANKS, "brick",
+                                           _full(scene, restart, step, steps,
+                                                 base / "full_2_brick", ranks=RANKS, balance=0),
+                                           base / "full_2_brick")
+            for key, seg in got.items():
+                history.setdefault(key, []).append(round(seg.steps_per_s, 1))
+                if key not in segs or seg.steps_per_s > segs[key].steps_per_s:
+                    segs[key] = seg
+        for key, seg in segs.items():
+            seg.extra["all_steps_per_s"] = history[key]
         one = segs["full_1"].steps_per_s
         size = {"dx": dx, "particles": n, "warm_step": step,
                 "warm_up": asdict(_segment("warm-up", dx, last_timing(warm_run.log).procs,
@@ -672,7 +686,13 @@ def markdown(r: dict) -> str:
                      f"{seg['cpu_use']} | "
                      + " | ".join(_pct(q, k) for k in ("Pair", "Neigh", "Comm", "Modify",
                                                         "Output", "Other")) + " |")
-    L += ["", "ratio: steps/s against the full 1-rank run (for the 2-rank runs divided by 2: the "
+    L += ["", f"Each segment ran {r['repeats']} times, interleaved; the table holds the fastest "
+          "(steps/s of every repeat: "
+          + "; ".join(f"dx {key} {seg['name']}: "
+                      + ", ".join(f"{v:.0f}" for v in seg["extra"].get("all_steps_per_s", []))
+                      for key, s in r["sizes"].items() for seg in s["segments"].values())
+          + ").",
+          "", "ratio: steps/s against the full 1-rank run (for the 2-rank runs divided by 2: the "
           "parallel efficiency). The warm-up row runs from t = 0 to the segments' start. "
           "Percentages: LAMMPS' \"MPI task timing breakdown\" (average over ranks, % of the "
           "loop time).", ""]
@@ -704,10 +724,11 @@ def markdown(r: dict) -> str:
                  f"{x['reduce_run_2proc_rate']:.3g} | {x['analysis_only_rate']:.3g} | "
                  f"{x['pressures_before_cpu_rate']:.3g} | {x['pressures_now_cpu_rate']:.3g} | "
                  f"{x['pressures_lean_cpu_rate']:.3g} | {x['analysis_only_cpu_rate']:.3g} |")
-    L += ["", "(particle-frames/s.) *lean columns*: the same dump with only "
-          f"`{' '.join(LEAN_COLUMNS)}` (`seawall.perf.lean_copy`; the reduction reads type, x, "
-          "y and c_rho, and nothing reads the wall dump's z, vx, vy, vz); *2 processes*: "
-          "`reduce_run(n_workers=2)`.", ""]
+    L += ["", "(particle-frames/s.) The dump is wave.in's near-wall dump (`id type x y z c_rho` "
+          "since git ad706e2; before it also held vx vy vz). *lean columns*: the same dump with "
+          f"only `{' '.join(LEAN_COLUMNS)}` (`seawall.perf.lean_copy`; the reduction reads type, "
+          "x, y and c_rho; z stays in wave.in's dump for MDAnalysis' LAMMPSDUMP reader); "
+          "*2 processes*: `reduce_run(n_workers=2)`.", ""]
     if r["tuning"]:
         t0 = r["tuning"][0]
         L += ["## Tuning", "",
