@@ -76,7 +76,7 @@ def test_paper_lammps_vars(paper_scene):
     assert set(v) == set(
         "dx hfac rho0 c0 visc g xleft x0 L xtoe slope ds wall_h paddle_h ytop paddle A lambda "
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
-        "restart_every thermo_every fill adami vmax pairsph gauge_every gauge_sel".split())
+        "restart_every thermo_every fill adami vmax pairsph gauge_every walldump gauge_sel".split())
     d = derived(paper_scene)
     assert v["paddle"] == "1"
     assert float(v["dt"]) == d["dt"]  # exact: repr round-trips
@@ -400,3 +400,14 @@ def test_gauge_rate_is_only_checked_with_gauges(paper_scene):
     with pytest.raises(SceneError) as info:
         short.replace({"output.gauges": [10.0]})
     assert [p.field for p in info.value.problems] == ["output.gauge_rate"]
+
+
+def test_binary_wall_dump_needs_no_restarts(paper_scene):
+    assert lammps_vars(paper_scene)["walldump"] == "dump.wall.lammpstrj"
+    binary = paper_scene.replace({"output.wall_dump": "binary", "output.restart_interval": 0.0})
+    assert lammps_vars(binary)["walldump"] == "dump.wall.bin"
+    with pytest.raises(SceneError, match=r"output.wall_dump.*restart_interval = 0") as exc:
+        paper_scene.replace({"output.wall_dump": "binary", "output.restart_interval": 1.0})
+    assert "append" in str(exc.value)
+    with pytest.raises(SceneError, match="output.wall_dump"):
+        paper_scene.replace({"output.wall_dump": "hdf5"})

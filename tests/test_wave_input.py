@@ -14,7 +14,7 @@ from seawall.scene import derived, lammps_vars, load_scene
 
 SCENES = Path(__file__).parents[1] / "inputs" / "scenes"
 HAND_DX = 0.1  # wave.in's default: the paper scene at a coarse dx
-TEXT_VARS = ("pairsph", "gauge_sel")  # the -var values that are not numbers
+TEXT_VARS = ("pairsph", "walldump", "gauge_sel")  # the -var values that are not numbers
 
 
 def read_resolved(path: Path) -> dict[str, str]:

@@ -56,6 +56,7 @@ import logging
 import math
 import os
 import re
+import struct
 from pathlib import Path
 
 import numpy as np
@@ -65,10 +66,11 @@ from MDAnalysis.analysis.results import ResultsGroup
 from .kernels import check_kernel_name, kernel_w, support_radius
 from .paddle import paddle_position
 from .physics import STANDARD_GRAVITY, tait_pressure
+from .scene import WALL_DUMP_FILES
 
 log = logging.getLogger(__name__)
 
-WALL_DUMP = "dump.wall.lammpstrj"
+WALL_DUMP = WALL_DUMP_FILES["text"]  # or WALL_DUMP_FILES["binary"]: find_dump looks for both
 SNAP_DUMP = "dump.snap.lammpstrj"
 GAUGE_DUMP = "dump.gauge.lammpstrj"
 PADDLE_DAT = "paddle.dat"
@@ -157,6 +159,68 @@ def _parse_box(lines) -> tuple:
             _BOX_CACHE.clear()
         box = _BOX_CACHE[lines] = (tuple(lo), tuple(hi))
     return box
+
+
+# LAMMPS binary dumps (``dump custom`` to a file ending in .bin): every frame starts with
+# the magic string (int64 -10, "DUMPCUSTOM"), endian (int 1) and format revision (int 2),
+# then ntimestep, natoms (int64), triclinic, 6 boundary flags (int), the box (6 doubles, 9
+# with the tilt factors), nfield (int), the unit style (int length + chars), a time flag
+# (char, + double), the column names (int length + chars) and the number of chunks (int);
+# each chunk is an int count and that many doubles, nfield per atom (one chunk per rank).
+_BIN_MAGIC = struct.pack("<q", -10) + b"DUMPCUSTOM"
+_BIN_REVISION = 2
+
+
+def _is_binary_dump(path: Path) -> bool:
+    with open(path, "rb") as fh:
+        return fh.read(len(_BIN_MAGIC)) == _BIN_MAGIC
+
+
+def _parse_binary_header(buf, pos: int, size: int):
+    """(step, natoms, lo, hi, columns, nfield, nchunk, end) of the binary frame header at
+    `pos`, None if the file ends inside it; ValueError if it is not a frame header."""
+    def take(fmt, at):
+        n = struct.calcsize(fmt)
+        if at + n > size:
+            raise EOFError
+        return struct.unpack_from(fmt, buf, at), at + n
+
+    try:
+        if pos + len(_BIN_MAGIC) > size:
+            raise EOFError
+        if buf[pos:pos + len(_BIN_MAGIC)] != _BIN_MAGIC:
+            raise ValueError("no binary frame header (magic string) here")
+        (endian, revision, step, natoms, triclinic), at = take("<iiqqi", pos + len(_BIN_MAGIC))
+        if endian != 1 or revision != _BIN_REVISION:
+            raise ValueError(f"endian flag {endian} / format revision {revision} (this reader: "
+                             f"little-endian, revision {_BIN_REVISION})")
+        if natoms < 0 or triclinic not in (0, 1):
+            raise ValueError(f"natoms = {natoms}, triclinic = {triclinic}")
+        at += 6 * 4  # boundary flags
+        box, at = take("<9d" if triclinic else "<6d", at)
+        (nfield, ulen), at = take("<ii", at)
+        if nfield < 1 or not 0 <= ulen < 256:
+            raise ValueError(f"nfield = {nfield}, unit-style length {ulen}")
+        at += ulen
+        (tflag,), at = take("<b", at)
+        if tflag:
+            at += 8
+        (clen,), at = take("<i", at)
+        if not 0 < clen < 1 << 16:
+            raise ValueError(f"column-names length {clen}")
+        if at + clen > size:
+            raise EOFError
+        columns = tuple(bytes(buf[at:at + clen]).decode("ascii").split())
+        at += clen
+        (nchunk,), at = take("<i", at)
+    except EOFError:
+        return None
+    except (struct.error, UnicodeDecodeError) as exc:
+        raise ValueError(str(exc)) from None
+    if len(columns) != nfield or nchunk < 0:
+        raise ValueError(f"{len(columns)} column names for nfield = {nfield}, {nchunk} chunks")
+    lo, hi = (box[0], box[2], box[4]), (box[1], box[3], box[5])
+    return step, natoms, lo, hi, columns, nfield, nchunk, at
 
 
 def _parse_header(buf: bytes, start: int):
@@ -309,7 +373,12 @@ class LammpsDump:
         self.corrupt: DumpCorruptError | None = None
         self._fh = None
         self._lines_checked = False  # every indexed frame's atom lines counted
-        self._index()
+        self.binary = _is_binary_dump(self.filename)
+        self._chunks: list = []  # binary: per frame [(byte offset, doubles)] of its chunks
+        if self.binary:
+            self._index_binary()
+        else:
+            self._index()
         self.set_columns(columns)
 
     # -- indexing ------------------------------------------------------------------------
@@ -400,10 +469,83 @@ class LammpsDump:
                          "box_lo", "box_hi"):
                 setattr(self, name, getattr(self, name)[:k])
 
+    def _index_binary(self):
+        """The frame index of a LAMMPS binary dump (see _parse_binary_header): a header that
+        does not parse, or chunks that do not hold natoms x nfield values, is a damaged frame
+        (raised, or with on_corrupt="stop" the end of the index); a last frame the file ends
+        inside is dropped as truncated."""
+        import mmap
+
+        recs, chunks = [], []
+        corrupt = None  # (frame, reason, step, byte)
+        size = self.filename.stat().st_size
+        with open(self.filename, "rb") as fh, \
+                mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ) as buf:
+            pos = 0
+            while pos < size:
+                k = len(recs)
+                try:
+                    hdr = _parse_binary_header(buf, pos, size)
+                except ValueError as exc:
+                    corrupt = (k, f"malformed binary frame header: {exc}", None, pos)
+                    break
+                if hdr is None:
+                    self._truncate(f"frame {k} (header at byte {pos}) is incomplete at the "
+                                   f"end of the file and was dropped")
+                    break
+                step, natoms, lo, hi, cols, nfield, nchunk, at = hdr
+                parts, total, cut = [], 0, False
+                for _ in range(nchunk):
+                    if at + 4 > size:
+                        cut = True
+                        break
+                    (count,) = struct.unpack_from("<i", buf, at)
+                    if count < 0 or count % nfield:
+                        break
+                    if at + 4 + 8 * count > size:
+                        cut = True
+                        break
+                    parts.append((at + 4, count))
+                    total += count
+                    at += 4 + 8 * count
+                if cut:
+                    self._truncate(f"frame {k} (step {step}) has fewer than its {natoms} atoms "
+                                   f"at the end of the file and was dropped")
+                    break
+                if len(parts) != nchunk or total != natoms * nfield:
+                    corrupt = (k, f"its chunks hold {total} values, the header says {natoms} "
+                                  f"atoms x {nfield} columns", step, pos)
+                    break
+                recs.append((pos, at, step, natoms, lo, hi, cols))
+                chunks.append(parts)
+                pos = at
+        if corrupt is not None and self.on_corrupt == "raise":
+            k, reason, step, byte = corrupt
+            raise DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
+        self._lines_checked = True
+        if recs and len({r[6] for r in recs}) != 1:
+            raise ValueError(f"{self.filename}: the columns change between frames")
+        self.file_columns = recs[0][6] if recs else ()
+        self._offsets = np.array([r[0] for r in recs], dtype=np.int64)
+        self._ends = np.array([r[1] for r in recs], dtype=np.int64)
+        self._atoms_offsets = np.array([p[0][0] if p else r[1] for r, p in zip(recs, chunks)],
+                                       dtype=np.int64)
+        self.steps = np.array([r[2] for r in recs], dtype=np.int64)
+        self.n_atoms = np.array([r[3] for r in recs], dtype=np.int64)
+        self.box_lo = np.array([r[4] for r in recs], dtype=float).reshape(-1, 3)
+        self.box_hi = np.array([r[5] for r in recs], dtype=float).reshape(-1, 3)
+        self._chunks = chunks
+        if corrupt is not None:  # stop mode
+            k, reason, step, byte = corrupt
+            self.corrupt = DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
+            self.warnings.append(f"{self.corrupt}; the {k} frames before it are kept, the rest "
+                                 f"of the file is not read")
+            log.warning(self.warnings[-1])
+
     def keep_frames(self, k: int, warning: str | None = None):
         """Keep only the first k frames in the index (and say why in ``warnings``)."""
         for name in ("_offsets", "_atoms_offsets", "_ends", "steps", "n_atoms",
-                     "box_lo", "box_hi"):
+                     "box_lo", "box_hi", "_chunks"):
             setattr(self, name, getattr(self, name)[:k])
         if warning:
             self.warnings.append(warning)
@@ -534,9 +676,35 @@ class LammpsDump:
             yield from self._parse_batch(batch)
             pos = stop
 
+    def _parse_batch_binary(self, batch):
+        fh = self._file()
+        columns, usecols, dt, lo, hi = self.columns, list(self._usecols), self.dt, self.box_lo, self.box_hi
+        nfield = len(self.file_columns)
+        k = 0
+        while k < len(batch):  # one read per run of consecutive frames
+            m = k
+            while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
+                m += 1
+            start = int(self._offsets[batch[k]])
+            fh.seek(start)
+            raw = _read(fh, int(self._ends[batch[m]]) - start)
+            for f in batch[k:m + 1]:
+                n = int(self.n_atoms[f])
+                parts = [np.frombuffer(raw, dtype="<f8", count=c, offset=o - start)
+                         for o, c in self._chunks[f]]
+                flat = parts[0] if len(parts) == 1 else np.concatenate(parts or [np.empty(0)])
+                table = flat.reshape(n, nfield)[:, usecols]  # a copy: writeable, own memory
+                step = int(self.steps[f])
+                yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
+                                {c: table[:, i] for i, c in enumerate(columns)}, n)
+            k = m + 1
+
     def _parse_batch(self, batch):
         fh = self._file()
         batch = [int(f) for f in batch]
+        if self.binary:
+            yield from self._parse_batch_binary(batch)
+            return
         starts, ends = self._atoms_offsets[batch].tolist(), self._ends[batch].tolist()
         counts = self.n_atoms[batch].tolist()
         blocks = []
@@ -615,9 +783,12 @@ class LammpsDump:
 
 
 def find_dump(run_dir, name: str):
-    """`name` or `name`.gz in run_dir, or None."""
+    """`name` or `name`.gz in run_dir, or for the near-wall dump its binary form; or None."""
     run_dir = Path(run_dir)
-    for candidate in (run_dir / name, run_dir / (name + ".gz")):
+    names = [name, name + ".gz"]
+    if name == WALL_DUMP:
+        names.append(WALL_DUMP_FILES["binary"])
+    for candidate in (run_dir / n for n in names):
         if candidate.is_file():
             return candidate
     return None

@@ -255,6 +255,11 @@ class Output:
                        2h + dx of each gauge at gauge_rate (dump.gauge.lammpstrj) and the
                        reducer gives the elevation eta(t) there (seawall.gauges).
     gauge_rate         gauge dump frequency [Hz].
+    wall_dump          near-wall dump format: "text" (dump.wall.lammpstrj, default) or
+                       "binary" (dump.wall.bin: LAMMPS' binary dump, ~2x faster to reduce,
+                       not readable by MDAnalysis or a text editor).  LAMMPS does not append
+                       to binary dumps, so a binary run cannot be resumed: it needs
+                       restart_interval = 0.
     """
 
     probe_spacing: float = _num("m", "pressure probe spacing along the wall face")
@@ -270,6 +275,8 @@ class Output:
     gauges: tuple[float, ...] | None = _num("m", "x of free-surface wave gauges (default none)",
                                             None, "floats?")
     gauge_rate: float = _num("Hz", "wave-gauge dump frequency", 50.0)
+    wall_dump: str = _num("-", "near-wall dump format: text or binary (faster to reduce, no "
+                          "resume)", "text", "choice:text|binary")
 
     def __post_init__(self):
         _coerce(self)
@@ -652,6 +659,11 @@ def _validate(s: Scene) -> list[Problem]:
     for n in ("output.snapshot_interval", "output.restart_interval", "output.thermo_interval"):
         check(n, lambda n=n: V(n) >= 0.0, "must be >= 0 s (0 = off)")
     check("run.ranks", lambda: V("run.ranks") >= 1, "must be >= 1")
+    check("output.wall_dump",
+          lambda: V("output.wall_dump") != "binary" or V("output.restart_interval") == 0.0,
+          "= 'binary' needs output.restart_interval = 0: LAMMPS does not append to a binary "
+          "dump, so resuming would overwrite the frames written before the restart",
+          "output.restart_interval")
 
     # ---- cross-field rules ---------------------------------------------------------------
     xw = lambda: V("geometry.x0") + V("geometry.L")  # noqa: E731
@@ -852,11 +864,14 @@ def derived(scene: Scene) -> dict[str, float | int]:
     }
 
 
+WALL_DUMP_FILES = {"text": "dump.wall.lammpstrj", "binary": "dump.wall.bin"}
+"""output.wall_dump -> the near-wall dump's file name (LAMMPS writes binary for .bin)."""
+
 LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
-    "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "gauge_sel",
+    "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "walldump", "gauge_sel",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -896,6 +911,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "vmax": f.v_max,  # design speed: with c0 the Mach number of the run guard's bounds
         "pairsph": {"lucy": "sph/taitwater", "cubic": "sph/taitwater/cubic"}[r.kernel],
         "gauge_every": d["gauge_every"],
+        "walldump": WALL_DUMP_FILES[scene.output.wall_dump],
         # atom-style condition of the gauge bands, one word (wave.in's gauge dump group)
         "gauge_sel": "||".join(f"abs(x-{x!r})<{d['gauge_halfwidth']!r}"
                                for x in (scene.output.gauges or ())) or "none",
