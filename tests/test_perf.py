@@ -222,4 +222,5 @@ def test_tiny_bench_markdown(tiny_report):
         assert heading in md
     assert "**extrapolated**" in md and "nan" not in md.lower()
     summary = md.split("## Summary")[1].split("##")[0]
-    assert len(re.findall(r"^\| ", summary, re.M)) == 2 + 5  # header, rule, 5 measures
+    assert len(re.findall(r"^\| ", summary, re.M)) == 2 + 6  # header, rule, 6 measures
+    assert "| reduction, binary dump" in summary  # the same frames as dump.wall.bin

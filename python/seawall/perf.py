@@ -42,7 +42,7 @@ from seawall.lammps import parse_thermo, run_lammps
 from seawall.pipeline import wave_input, write_run_json
 from seawall.provenance import versions
 from seawall.runtime import repo_root
-from seawall.scene import Scene, derived, lammps_vars, load_scene
+from seawall.scene import WALL_DUMP_FILES, Scene, derived, lammps_vars, load_scene
 
 PAPER_SCENE = "inputs/scenes/seawall_paper.toml"
 PAIR_ONLY = "inputs/bench/pair_only.in"
@@ -383,18 +383,22 @@ def _link_reduce_dir(src_dir: Path, dest: Path, dump: Path | None = None) -> Pat
     for name in (now.RUN_JSON, now.PADDLE_DAT):
         if (src_dir / name).is_file() and not (dest / name).exists():
             os.symlink((src_dir / name).resolve(), dest / name)
-    wall = dest / now.WALL_DUMP
+    src = dump or now.find_dump(src_dir, now.WALL_DUMP)
+    binary = WALL_DUMP_FILES["binary"]
+    wall = dest / (binary if src.name == binary else now.WALL_DUMP)
     if not wall.exists():
-        os.symlink((dump or now.find_dump(src_dir, now.WALL_DUMP)).resolve(), wall)
+        os.symlink(src.resolve(), wall)
     return dest
 
 
-def reduction_rates(run_dir: Path, *, repeats: int = 3) -> dict:
+def reduction_rates(run_dir: Path, *, repeats: int = 3, binary_dir: Path | None = None) -> dict:
     """Particle-frames/s of the near-wall dump of `run_dir` (which needs run.json): the reader
     before the speed-up and now, dump -> pressures and reduce_run (-> results.h5, without the
     snapshot dump), interleaved, best of `repeats`; the same dump with the lean columns
     (:data:`LEAN_COLUMNS`), reduce_run in 2 processes, and the analysis alone (frames parsed
-    beforehand: the bound for a dump format that costs nothing to parse)."""
+    beforehand: the bound for a dump format that costs nothing to parse). binary_dir: a run
+    of the same segment with output.wall_dump = "binary" (the same frames as dump.wall.bin),
+    timed the same way."""
     from seawall import reduce as now
 
     before = baseline_reducer()
@@ -417,6 +421,15 @@ def reduction_rates(run_dir: Path, *, repeats: int = 3) -> dict:
         "reduce_run_2proc": lambda: _time_reduce_run(now, red_dir, red_dir / "n2.h5", 2),
         "analysis_only": lambda: _time_analysis(now, run_dir, path),
     }
+    if binary_dir is not None:
+        bin_path = now.find_dump(binary_dir, now.WALL_DUMP)
+        with now.LammpsDump(bin_path, columns=()) as index:
+            if not index.binary or int(index.n_atoms.sum()) != pf:
+                raise ValueError(f"{bin_path}: not a binary dump of the same {pf} "
+                                 f"particle-frames")
+        bin_red = _link_reduce_dir(binary_dir, binary_dir / "reduce_only", bin_path)
+        jobs["pressures_binary"] = lambda: _time_pressures(now, binary_dir, bin_path)
+        jobs["reduce_run_binary"] = lambda: _time_reduce_run(now, bin_red, bin_red / "n.h5")
     best = {k: (math.inf, math.inf) for k in jobs}
     for _ in range(repeats):  # interleaved: a burst of other work hits every variant alike
         for k, job in jobs.items():
@@ -533,7 +546,11 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
         # the reduction: a dump with a frame every step (frames as the 200 Hz dump's)
         red = base / "reduction"
         _full(scene, restart, step, steps, red, ranks=1, overrides={"probe_every": 1})
-        size["reduction"] = reduction_rates(red, repeats=repeats)
+        red_bin = base / "reduction_binary"  # the same frames, output.wall_dump = "binary"
+        _full(scene, restart, step, steps, red_bin, ranks=1,
+              overrides={"probe_every": 1, "restart_every": 0,
+                         "walldump": WALL_DUMP_FILES["binary"]})
+        size["reduction"] = reduction_rates(red, repeats=repeats, binary_dir=red_bin)
         log(f"perf: dx = {dx:g}: reduction {size['reduction']['pressures_now_rate']:.3g} "
             f"particle-frames/s (before: {size['reduction']['pressures_before_rate']:.3g})")
         if dx == tuning_dx:
@@ -658,11 +675,16 @@ def markdown(r: dict) -> str:
                         if dec == "rcb" else "(reference) | |"))
     for key, s in r["sizes"].items():
         red = s["reduction"]
-        L.append(f"| reduction, dump -> pressures (particle-frames/s, serial; before the "
+        L.append(f"| reduction, text dump -> pressures (particle-frames/s, serial; before the "
                  f"speed-up) | {key} | {red['pressures_now_rate']:.3g} "
                  f"({red['pressures_before_rate']:.3g}) | {red['pressures_now_cpu_rate']:.3g} "
                  f"({red['pressures_before_cpu_rate']:.3g}) | >= {T['reduction_rate']:.0e} | "
                  f"{_mark(red['pressures_now_rate'], T['reduction_rate'])} |")
+        if "pressures_binary_rate" in red:
+            L.append(f"| reduction, binary dump (output.wall_dump = \"binary\") -> pressures "
+                     f"(particle-frames/s, serial) | {key} | {red['pressures_binary_rate']:.3g} | "
+                     f"{red['pressures_binary_cpu_rate']:.3g} | >= {T['reduction_rate']:.0e} | "
+                     f"{_mark(red['pressures_binary_rate'], T['reduction_rate'])} |")
     p = r["paper"]
     L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} s, "
              f"{RANKS} ranks), **extrapolated** | {p['segment']['dx']:g} | "
@@ -724,6 +746,16 @@ def markdown(r: dict) -> str:
                  f"{x['reduce_run_2proc_rate']:.3g} | {x['analysis_only_rate']:.3g} | "
                  f"{x['pressures_before_cpu_rate']:.3g} | {x['pressures_now_cpu_rate']:.3g} | "
                  f"{x['pressures_lean_cpu_rate']:.3g} | {x['analysis_only_cpu_rate']:.3g} |")
+    for key, s in r["sizes"].items():
+        x = s["reduction"]
+        if "pressures_binary_rate" in x:
+            L.append("")
+            L.append(f"- dx = {key} m, the same segment with `output.wall_dump = \"binary\"` "
+                     f"(dump.wall.bin, the same {x['particle_frames']} particle-frames): "
+                     f"dump -> pressures {x['pressures_binary_rate']:.3g} particle-frames/s "
+                     f"({x['pressures_binary_rate'] / x['pressures_now_rate']:.2f}x the text "
+                     f"dump), reduce_run {x['reduce_run_binary_rate']:.3g} "
+                     f"({x['reduce_run_binary_rate'] / x['reduce_run_now_rate']:.2f}x).")
     L += ["", "(particle-frames/s.) The dump is wave.in's near-wall dump (`id type x y z c_rho` "
           "since git ad706e2; before it also held vx vy vz). *lean columns*: the same dump with "
           f"only `{' '.join(LEAN_COLUMNS)}` (`seawall.perf.lean_copy`; the reduction reads type, "
