@@ -1,13 +1,14 @@
 """Wall pressures from the near-wall LAMMPS dump: the paper's eq. (8) and a Shepard estimator.
 
-The near-wall dump (``dump.wall.lammpstrj``, optionally ``.gz``) holds the fluid atoms in a
+The near-wall dump (``dump.wall.lammpstrj``, optionally ``.gz``, or the LAMMPS binary
+``dump.wall.bin`` of ``output.wall_dump = "binary"``) holds the fluid atoms in a
 band x >= x_wall - probe_band.  That group is dynamic, so the number of atoms changes from
 frame to frame, which the MDAnalysis 2.11 LAMMPSDUMP reader cannot follow (it sizes frames by
 the first one: a growing count raises "Number of atoms in trajectory changed", a shrinking
 one silently loses frames); it also shifts every frame so that the box's lower corner is at
 the origin, and reads float32.  :class:`LammpsDump` is therefore our own reader: it indexes
 the frames once, reads only the columns asked for, parses many frames per call to
-``numpy.loadtxt`` and presents the small trajectory interface that
+``numpy.loadtxt`` (a binary dump: ``numpy.frombuffer``, no parsing) and presents the small trajectory interface that
 :class:`MDAnalysis.analysis.base.AnalysisBase` iterates over.  :class:`WallPressure` is an
 AnalysisBase subclass over that reader; it also accepts an MDAnalysis Universe of a dump with
 a constant atom count (the box lower bounds are then parsed from the dump and added back).
@@ -333,7 +334,8 @@ class _DumpSlice:
 
 
 class LammpsDump:
-    """Reader of a LAMMPS text dump (plain or gzip) with a varying number of atoms per frame.
+    """Reader of a LAMMPS text dump (plain or gzip) or binary dump (``dump custom`` to a .bin
+    file; detected by its magic string) with a varying number of atoms per frame.
 
     Parameters
     ----------
@@ -678,7 +680,8 @@ class LammpsDump:
 
     def _parse_batch_binary(self, batch):
         fh = self._file()
-        columns, usecols, dt, lo, hi = self.columns, list(self._usecols), self.dt, self.box_lo, self.box_hi
+        columns, usecols, dt = self.columns, list(self._usecols), self.dt
+        lo, hi = self.box_lo, self.box_hi
         nfield = len(self.file_columns)
         k = 0
         while k < len(batch):  # one read per run of consecutive frames
