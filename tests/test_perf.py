@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -185,7 +186,8 @@ def tiny_report(tmp_path_factory):
     tuning = dict(list(P.TUNING.items())[:2])
     report = P.perf(out, sizes=(0.03,), steps=100, warm=0.05, paper_dx=0.03, paper_steps=50,
                     tuning=tuning, scene_path="inputs/scenes/seawall_small.toml", repeats=1,
-                    tuning_repeats=1, full_log=None, log=lambda msg: None)
+                    tuning_repeats=1, full_log=None, paper_run=out / "no_whole_run",
+                    log=lambda msg: None)
     return out, report
 
 
@@ -224,3 +226,26 @@ def test_tiny_bench_markdown(tiny_report):
     summary = md.split("## Summary")[1].split("##")[0]
     assert len(re.findall(r"^\| ", summary, re.M)) == 2 + 6  # header, rule, 6 measures
     assert "| reduction, binary dump" in summary  # the same frames as dump.wall.bin
+
+
+def test_measured_run_reads_a_whole_run_only(tmp_path):
+    """measured_run: the wall time of a finished run of the same scene from t = 0; None for a
+    stopped, partial or other-scene run."""
+    from seawall.scene import derived, load_scene
+
+    scene = load_scene(Path(__file__).parents[1] / "inputs" / "scenes" / "tank_hydrostatic.toml")
+    d = derived(scene)
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "run.json").write_text(json.dumps({"derived": d}))
+    whole = LOG.replace("for 4000 steps", f"for {d['n_steps']} steps")
+    (run / "log.lammps").write_text(whole.replace("Total wall time: 0:00:04",
+                                                  "Total wall time: 1:02:03"))
+    m = P.measured_run(run, scene)
+    assert m["wall_s"] == 3723 and m["steps"] == d["n_steps"] and m["loop_s"] == 3.25
+    assert P.measured_run(run, scene.replace({"resolution.dx": 0.01})) is None  # other scene
+    (run / "log.lammps").write_text(whole.split("Total wall time")[0])  # stopped: no total
+    assert P.measured_run(run, scene) is None
+    (run / "log.lammps").write_text(LOG)  # 4000 steps: not the whole run
+    assert P.measured_run(run, scene) is None
+    assert P.measured_run(tmp_path / "missing", scene) is None

@@ -129,7 +129,8 @@ def cmd_bench(args) -> int:
         perf(args.out or "runs/perf", results=args.results, sizes=tuple(args.sizes or SIZES),
              reuse_warm=args.reuse_warm,
              **{k: v for k, v in (("steps", args.steps), ("paper_steps", args.paper_steps),
-                                  ("warm", args.warm)) if v is not None})
+                                  ("warm", args.warm), ("paper_run", args.paper_run))
+                if v is not None})
         print(f"report: {Path(args.results or args.out or 'runs/perf') / 'perf.md'}")
     elif args.what == "tradeoff":
         from seawall.tradeoff import tradeoff
@@ -253,6 +254,9 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--sizes", type=float, nargs="+", help="perf: bench dx values [m]")
     bench.add_argument("--steps", type=int, help="perf: steps per segment")
     bench.add_argument("--paper-steps", type=int, help="perf: steps at paper resolution")
+    bench.add_argument("--paper-run", help="perf: a finished `seawall run` of the paper scene "
+                       "(default runs/paper_full): its wall time is the measured time to "
+                       "solution")
     bench.add_argument("--warm", type=float, help="perf: segments start at this time [s]")
     bench.add_argument("--reuse-warm", action="store_true",
                        help="perf: keep finished warm-up runs found in --out")

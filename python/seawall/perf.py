@@ -160,6 +160,27 @@ def slowdown(text: str, first_steps: int) -> dict:
             "factor": whole / first, "steps": steps[-1] - steps[0]}
 
 
+def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
+    """The time to solution of a whole run of `scene` made by `seawall run` in run_dir (one
+    LAMMPS call from t = 0 to t_end, not resumed), from its log: None if there is no such
+    finished run there (missing, stopped, resumed, or of another scene)."""
+    run_dir = Path(run_dir)
+    log_path, meta_path = run_dir / "log.lammps", run_dir / "run.json"
+    if not (log_path.is_file() and meta_path.is_file()):
+        return None
+    text = log_path.read_text()
+    wall = re.search(r"^Total wall time: (\d+):(\d\d):(\d\d)\s*$", text, re.M)
+    runs = parse_timing(text) if wall else []
+    d = derived(scene)
+    if not runs or json.loads(meta_path.read_text()).get("derived") != json.loads(
+            json.dumps(d)) or sum(r.steps for r in runs) != d["n_steps"]:
+        return None
+    h, m, sec = (int(g) for g in wall.groups())
+    return {"run_dir": str(run_dir), "wall_s": 3600 * h + 60 * m + sec,
+            "loop_s": sum(r.loop_time for r in runs), "steps": d["n_steps"],
+            "atoms": runs[-1].atoms, "cpu_use": runs[-1].cpu_use}
+
+
 # --------------------------------------------------------------------------------------------
 # Inputs
 # --------------------------------------------------------------------------------------------
@@ -473,7 +494,7 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
          full_log: Path | str | None = None, scene_path: str | Path = PAPER_SCENE,
          results: Path | str | None = None, repeats: int = 3, tuning_repeats: int = 2,
          reuse_warm: bool = False, warm_ranks: int = 1,
-         log=print) -> dict:
+         paper_run: Path | str | None = None, log=print) -> dict:
     """Run the bench (module docstring) in out_dir; write perf.json and perf.md to `results`
     (default: out_dir). paper_dx None: the scene's own dx; tuning_dx None: the largest dx
     (the quickest segments: `tuning_repeats` runs per option); full_log: a complete 40 s
@@ -611,6 +632,13 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
                            seg.extra["steps_per_cpu_s"] * RANKS * slow["factor"])) / 60.0}
     log(f"perf: paper resolution {seg.steps_per_s:.1f} steps/s; extrapolated time to solution "
         f"{report['paper']['time_to_solution_min']:.0f} min")
+    # a whole run of the same scene, if one finished (`seawall run SCENE --out runs/paper_full`)
+    measured = measured_run(repo_root() / "runs" / "paper_full" if paper_run is None
+                            else paper_run, scene)
+    report["paper"]["measured"] = measured
+    if measured:
+        log(f"perf: paper resolution, whole run in {measured['run_dir']}: "
+            f"{measured['wall_s'] / 60:.0f} min")
     report["load_end"] = _load()
     report["finished"] = time.strftime("%Y-%m-%d %H:%M:%S")
     results.mkdir(parents=True, exist_ok=True)
@@ -686,6 +714,12 @@ def markdown(r: dict) -> str:
                      f"{red['pressures_binary_cpu_rate']:.3g} | >= {T['reduction_rate']:.0e} | "
                      f"{_mark(red['pressures_binary_rate'], T['reduction_rate'])} |")
     p = r["paper"]
+    if p.get("measured"):
+        m = p["measured"]
+        L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} "
+                 f"s, {RANKS} ranks), **measured** (`{m['run_dir']}`) | {p['segment']['dx']:g} | "
+                 f"{m['wall_s'] / 60:.0f} min | | <= {T['time_to_solution_min']:.0f} min | "
+                 f"{_mark(m['wall_s'] / 60, T['time_to_solution_min'], higher=False)} |")
     L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} s, "
              f"{RANKS} ranks), **extrapolated** | {p['segment']['dx']:g} | "
              f"{p['time_to_solution_min']:.0f} min | {p['time_to_solution_cpu_min']:.0f} min | "
@@ -799,4 +833,12 @@ def markdown(r: dict) -> str:
           f"{p['time_to_solution_first_rate_min']:.0f} min.",
           f"- timer breakdown of the segment: "
           + ", ".join(f"{k} {v:.1f} %" for k, v in seg["percent"].items()), ""]
+    m = p.get("measured")
+    L += ([f"- measured: the whole run in `{m['run_dir']}` ({m['steps']} steps, {m['atoms']} "
+           f"atoms at the end) took {m['wall_s'] / 60:.1f} min ({m['loop_s'] / 60:.1f} min "
+           f"in the loop, CPU use {m['cpu_use']} %): "
+           f"{m['wall_s'] / 60 / p['time_to_solution_min']:.2f}x the extrapolation.", ""] if m else
+          ["- measured: no finished whole run of this scene in runs/paper_full/ "
+           "(`seawall run inputs/scenes/seawall_paper.toml --out runs/paper_full`; "
+           f"~{p['time_to_solution_min']:.0f} min) when this report was made.", ""])
     return "\n".join(L) + "\n"
