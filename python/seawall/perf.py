@@ -37,6 +37,8 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from seawall import geometry
 from seawall.lammps import parse_thermo, run_lammps
 from seawall.pipeline import wave_input, write_run_json
@@ -176,9 +178,17 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
             json.dumps(d)) or sum(r.steps for r in runs) != d["n_steps"]:
         return None
     h, m, sec = (int(g) for g in wall.groups())
+    # a machine suspended mid-run (a paused VM) shows as one thermo interval far longer than
+    # the others: report the longest against the median, and the time without the excess
+    steps, elapsed = rate_profile(text)
+    gaps = np.diff(np.asarray(elapsed, dtype=float))
+    median = float(np.median(gaps)) if gaps.size else 0.0
+    excess = float(np.sum(np.maximum(gaps - 20.0 * median, 0.0))) if median > 0 else 0.0
     return {"run_dir": str(run_dir), "wall_s": 3600 * h + 60 * m + sec,
             "loop_s": sum(r.loop_time for r in runs), "steps": d["n_steps"],
-            "atoms": runs[-1].atoms, "cpu_use": runs[-1].cpu_use}
+            "atoms": runs[-1].atoms, "cpu_use": runs[-1].cpu_use,
+            "longest_thermo_interval_s": float(gaps.max()) if gaps.size else 0.0,
+            "median_thermo_interval_s": median, "paused_s": excess}
 
 
 # --------------------------------------------------------------------------------------------
@@ -837,7 +847,12 @@ def markdown(r: dict) -> str:
     L += ([f"- measured: the whole run in `{m['run_dir']}` ({m['steps']} steps, {m['atoms']} "
            f"atoms at the end) took {m['wall_s'] / 60:.1f} min ({m['loop_s'] / 60:.1f} min "
            f"in the loop, CPU use {m['cpu_use']} %): "
-           f"{m['wall_s'] / 60 / p['time_to_solution_min']:.2f}x the extrapolation.", ""] if m else
+           f"{m['wall_s'] / 60 / p['time_to_solution_min']:.2f}x the extrapolation"
+           + (f"; **its longest thermo interval is {m['longest_thermo_interval_s']:.0f} s "
+              f"against a median {m['median_thermo_interval_s']:.2f} s: the machine paused "
+              f"for about {m['paused_s'] / 60:.0f} min, without it "
+              f"{(m['wall_s'] - m['paused_s']) / 60:.1f} min**"
+              if m.get("paused_s", 0.0) > 60.0 else "") + ".", ""] if m else
           ["- measured: no finished whole run of this scene in runs/paper_full/ "
            "(`seawall run inputs/scenes/seawall_paper.toml --out runs/paper_full`; "
            f"~{p['time_to_solution_min']:.0f} min) when this report was made.", ""])
