@@ -448,28 +448,36 @@ class LammpsDump:
                 buf += chunk
             file_end = base + len(buf)
         self._lines_checked = stop
+        starts = [r[0] for r in recs]
+        self._store_index(recs, starts[1:] + [file_end])
+        if corrupt is not None:
+            self._stop_before(*corrupt)
+        elif recs and not self._frame_complete(len(recs) - 1, buf, base):
+            k = len(recs) - 1
+            self._truncate(f"frame {k} (step {self.steps[k]}) has fewer than its "
+                           f"{self.n_atoms[k]} atom lines at the end of the file and was dropped")
+            self.keep_frames(k)
+
+    def _store_index(self, recs, ends, chunks=()):
+        """The index arrays from recs = [(frame start, atom data start, step, natoms, box lo,
+        box hi, columns)] and each frame's end byte."""
         if recs and len({r[6] for r in recs}) != 1:
             raise ValueError(f"{self.filename}: the ATOMS columns change between frames")
         self.file_columns = recs[0][6] if recs else ()
         self._offsets = np.array([r[0] for r in recs], dtype=np.int64)
         self._atoms_offsets = np.array([r[1] for r in recs], dtype=np.int64)
-        self._ends = np.append(self._offsets[1:], file_end).astype(np.int64)
+        self._ends = np.array(ends, dtype=np.int64)
         self.steps = np.array([r[2] for r in recs], dtype=np.int64)
         self.n_atoms = np.array([r[3] for r in recs], dtype=np.int64)
         self.box_lo = np.array([r[4] for r in recs], dtype=float).reshape(-1, 3)
         self.box_hi = np.array([r[5] for r in recs], dtype=float).reshape(-1, 3)
-        if corrupt is not None:
-            k, reason, step, byte = corrupt
-            self.corrupt = DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
-            self.keep_frames(k, f"{self.corrupt}; the {k} frames before it are kept, the rest of "
-                                f"the file is not read")
-        elif recs and not self._frame_complete(len(recs) - 1, buf, base):
-            k = len(recs) - 1
-            self._truncate(f"frame {k} (step {self.steps[k]}) has fewer than its "
-                           f"{self.n_atoms[k]} atom lines at the end of the file and was dropped")
-            for name in ("_offsets", "_atoms_offsets", "_ends", "steps", "n_atoms",
-                         "box_lo", "box_hi"):
-                setattr(self, name, getattr(self, name)[:k])
+        self._chunks = list(chunks)
+
+    def _stop_before(self, k, reason, step, byte):
+        """on_corrupt="stop": frame k is damaged; keep the frames before it."""
+        self.corrupt = DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
+        self.keep_frames(k, f"{self.corrupt}; the {k} frames before it are kept, the rest of "
+                            f"the file is not read")
 
     def _index_binary(self):
         """The frame index of a LAMMPS binary dump (see _parse_binary_header): a header that
@@ -478,7 +486,7 @@ class LammpsDump:
         inside is dropped as truncated."""
         import mmap
 
-        recs, chunks = [], []
+        recs, chunks, ends = [], [], []
         corrupt = None  # (frame, reason, step, byte)
         size = self.filename.stat().st_size
         with open(self.filename, "rb") as fh, \
@@ -518,31 +526,17 @@ class LammpsDump:
                     corrupt = (k, f"its chunks hold {total} values, the header says {natoms} "
                                   f"atoms x {nfield} columns", step, pos)
                     break
-                recs.append((pos, at, step, natoms, lo, hi, cols))
+                recs.append((pos, parts[0][0] if parts else at, step, natoms, lo, hi, cols))
                 chunks.append(parts)
+                ends.append(at)
                 pos = at
         if corrupt is not None and self.on_corrupt == "raise":
             k, reason, step, byte = corrupt
             raise DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
         self._lines_checked = True
-        if recs and len({r[6] for r in recs}) != 1:
-            raise ValueError(f"{self.filename}: the columns change between frames")
-        self.file_columns = recs[0][6] if recs else ()
-        self._offsets = np.array([r[0] for r in recs], dtype=np.int64)
-        self._ends = np.array([r[1] for r in recs], dtype=np.int64)
-        self._atoms_offsets = np.array([p[0][0] if p else r[1] for r, p in zip(recs, chunks)],
-                                       dtype=np.int64)
-        self.steps = np.array([r[2] for r in recs], dtype=np.int64)
-        self.n_atoms = np.array([r[3] for r in recs], dtype=np.int64)
-        self.box_lo = np.array([r[4] for r in recs], dtype=float).reshape(-1, 3)
-        self.box_hi = np.array([r[5] for r in recs], dtype=float).reshape(-1, 3)
-        self._chunks = chunks
+        self._store_index(recs, ends, chunks)
         if corrupt is not None:  # stop mode
-            k, reason, step, byte = corrupt
-            self.corrupt = DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
-            self.warnings.append(f"{self.corrupt}; the {k} frames before it are kept, the rest "
-                                 f"of the file is not read")
-            log.warning(self.warnings[-1])
+            self._stop_before(*corrupt)
 
     def keep_frames(self, k: int, warning: str | None = None):
         """Keep only the first k frames in the index (and say why in ``warnings``)."""
