@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -228,25 +229,34 @@ def test_tiny_bench_markdown(tiny_report):
     assert "| reduction, binary dump" in summary  # the same frames as dump.wall.bin
 
 
-def test_measured_run_reads_a_whole_run_only(tmp_path):
-    """measured_run: the wall time of a finished run of the same scene from t = 0; None for a
-    stopped, partial or other-scene run."""
+def _whole_run(tmp_path):
+    """A run directory with run.json of the hydrostatic tank and LOG ending at its last step."""
+    from seawall.pipeline import write_run_json
     from seawall.scene import derived, load_scene
 
     scene = load_scene(Path(__file__).parents[1] / "inputs" / "scenes" / "tank_hydrostatic.toml")
     d = derived(scene)
     run = tmp_path / "run"
     run.mkdir()
-    (run / "run.json").write_text(json.dumps({"derived": d}))
-    whole = LOG.replace("for 4000 steps", f"for {d['n_steps']} steps")
+    write_run_json(scene, run)  # as `seawall run` writes it
+    whole = LOG.replace("for 4000 steps", f"for {d['n_steps']} steps").replace(
+        "      4000   0.4            3.25", f"{d['n_steps']:10d}   0.4            3.25")
+    return scene, d, run, whole
+
+
+def test_measured_run_reads_a_whole_run_only(tmp_path):
+    """measured_run: the wall time of a finished run of the same scene from t = 0; None for a
+    stopped, partial or other-scene run."""
+    scene, d, run, whole = _whole_run(tmp_path)
     (run / "log.lammps").write_text(whole.replace("Total wall time: 0:00:04",
                                                   "Total wall time: 1:02:03"))
     m = P.measured_run(run, scene)
     assert m["wall_s"] == 3723 and m["steps"] == d["n_steps"] and m["loop_s"] == 3.25
     assert m["paused_s"] == 0.0 and m["longest_thermo_interval_s"] == 2.0
+    assert (m["lammps_calls"], m["redone_steps"]) == (1, 0)
     # a thermo interval 1000x the others: a paused machine, reported with its excess
-    paused = whole.replace("      4000   0.4            3.25",
-                           "      4000   0.4            1001.25")
+    paused = whole.replace(f"{d['n_steps']:10d}   0.4            3.25",
+                           f"{d['n_steps']:10d}   0.4            1001.25")
     (run / "log.lammps").write_text(paused)
     m = P.measured_run(run, scene)
     assert m["longest_thermo_interval_s"] == 1000.0 and m["median_thermo_interval_s"] == 0.75
@@ -258,3 +268,66 @@ def test_measured_run_reads_a_whole_run_only(tmp_path):
     (run / "log.lammps").write_text(LOG)  # 4000 steps: not the whole run
     assert P.measured_run(run, scene) is None
     assert P.measured_run(tmp_path / "missing", scene) is None
+
+
+def test_measured_run_adds_the_calls_of_a_resumed_run(tmp_path):
+    """A run killed at step 2000 and resumed from its restart at step 1000: the killed call
+    counts with its last thermo line's elapsed time, 1000 steps are made twice."""
+    scene, d, run, whole = _whole_run(tmp_path)
+    killed = LOG.split("      4000")[0]          # thermo to step 2000 (1.25 s), no total
+    (run / "log.lammps.1").write_text(killed)
+    resumed = whole.replace("         0   0              0\n", "").replace(
+        "      1000   0.1            0.5", "      1000   0.1            0")
+    (run / "log.lammps").write_text(resumed)
+    m = P.measured_run(run, scene)
+    assert (m["lammps_calls"], m["logs"]) == (2, ["log.lammps.1", "log.lammps"])
+    assert m["redone_steps"] == 1000
+    assert m["wall_s"] == pytest.approx(4 + 1.25) and m["loop_s"] == pytest.approx(3.25 + 1.25)
+    # a resumed call that starts after the killed one's last step leaves a hole: not whole
+    (run / "log.lammps.1").write_text(killed.split("      2000")[0])  # thermo to step 1000
+    (run / "log.lammps").write_text(resumed.replace("      1000   0.1            0",
+                                                    "      1500   0.1            0"))
+    assert P.measured_run(run, scene) is None
+    # a first call that does not start at step 0 is not a whole run either
+    (run / "log.lammps.1").unlink()
+    assert P.measured_run(run, scene) is None
+
+
+def test_record_measured_adds_a_whole_run_to_a_report(tiny_report, tmp_path):
+    """`seawall bench perf --record-run`: a finished whole run of the report's paper scene
+    becomes the measured row; a run that is not one is refused with its path."""
+    from seawall.pipeline import write_run_json
+    from seawall.scene import derived
+
+    out, _ = tiny_report
+    results = tmp_path / "results"
+    results.mkdir()
+    for name in ("perf.json", "perf.md"):
+        shutil.copy(out / name, results / name)
+    run = tmp_path / "paper_full"
+    run.mkdir()
+    with pytest.raises(ValueError, match="no finished whole run"):
+        P.record_measured(results, run, log=lambda msg: None)
+    scene = P.paper_scene("inputs/scenes/seawall_small.toml", 0.03)
+    write_run_json(scene, run)
+    n = derived(scene)["n_steps"]
+    (run / "log.lammps").write_text(
+        LOG.replace("for 4000 steps", f"for {n} steps")
+        .replace("      4000   0.4            3.25", f"{n:10d}   0.4            3.25")
+        .replace("Total wall time: 0:00:04", "Total wall time: 0:02:05"))
+    m = P.record_measured(results, run, log=lambda msg: None)
+    assert m["wall_s"] == 125 and json.loads((results / "perf.json").read_text())[
+        "paper"]["measured"]["wall_s"] == 125
+    summary = (results / "perf.md").read_text().split("## Summary")[1].split("##")[0]
+    assert len(re.findall(r"^\| ", summary, re.M)) == 2 + 7  # + the measured row
+    assert "**measured**" in summary and "2 min" in summary
+    with pytest.raises(ValueError, match="no perf report"):
+        P.record_measured(tmp_path / "empty", run, log=lambda msg: None)
+
+
+def test_record_run_cli_refuses_a_missing_report(tmp_path, capsys):
+    from seawall.cli import main
+
+    assert main(["bench", "perf", "--record-run", "--results", str(tmp_path / "none"),
+                 "--paper-run", str(tmp_path / "run")]) == 2
+    assert "no perf report" in capsys.readouterr().err

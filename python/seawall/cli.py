@@ -124,8 +124,15 @@ def cmd_bench(args) -> int:
                   f"  {c.detail}")
         print(f"csv: {csv_path}\nmap: {png}")
     elif args.what == "perf":
-        from seawall.perf import SIZES, perf
+        from seawall.perf import SIZES, perf, record_measured
 
+        if args.record_run:
+            try:
+                record_measured(args.results or args.out or "runs/perf", args.paper_run)
+            except ValueError as e:
+                print(f"seawall bench perf: {e}", file=sys.stderr)
+                return 2
+            return 0
         perf(args.out or "runs/perf", results=args.results, sizes=tuple(args.sizes or SIZES),
              reuse_warm=args.reuse_warm,
              **{k: v for k, v in (("steps", args.steps), ("paper_steps", args.paper_steps),
@@ -257,6 +264,9 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--paper-run", help="perf: a finished `seawall run` of the paper scene "
                        "(default runs/paper_full): its wall time is the measured time to "
                        "solution")
+    bench.add_argument("--record-run", action="store_true",
+                       help="perf: add the finished --paper-run to the report in --results "
+                       "(perf.json, perf.md) without running the bench again")
     bench.add_argument("--warm", type=float, help="perf: segments start at this time [s]")
     bench.add_argument("--reuse-warm", action="store_true",
                        help="perf: keep finished warm-up runs found in --out")

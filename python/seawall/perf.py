@@ -41,13 +41,14 @@ import numpy as np
 
 from seawall import geometry
 from seawall.lammps import parse_thermo, run_lammps
-from seawall.pipeline import wave_input, write_run_json
+from seawall.pipeline import run_metadata, wave_input, write_run_json
 from seawall.provenance import versions
 from seawall.runtime import repo_root
 from seawall.scene import WALL_DUMP_FILES, Scene, derived, lammps_vars, load_scene
 
 PAPER_SCENE = "inputs/scenes/seawall_paper.toml"
 PAIR_ONLY = "inputs/bench/pair_only.in"
+PAPER_RUN = "runs/paper_full"  # where the README's whole paper-resolution run goes
 SIZES = (0.1, 0.07)    # m: the bench sizes (7.7k and 15.7k particles)
 STEPS = 3000           # steps per segment
 WARM = 5.0             # s: the segments start here (the paddle at 40 % of its stroke)
@@ -162,33 +163,88 @@ def slowdown(text: str, first_steps: int) -> dict:
             "factor": whole / first, "steps": steps[-1] - steps[0]}
 
 
+def _run_logs(run_dir: Path) -> list[Path]:
+    """The LAMMPS logs of a run directory in the order they were written: the logs a resume
+    kept (log.lammps.1, .2, ...; seawall.resume.keep_logs), then log.lammps."""
+    kept = sorted((p for p in run_dir.glob("log.lammps.*") if p.suffix[1:].isdigit()),
+                  key=lambda p: int(p.suffix[1:]))
+    return [*kept, run_dir / "log.lammps"]
+
+
 def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
-    """The time to solution of a whole run of `scene` made by `seawall run` in run_dir (one
-    LAMMPS call from t = 0 to t_end, not resumed), from its log: None if there is no such
-    finished run there (missing, stopped, resumed, or of another scene)."""
+    """The time to solution of a whole run of `scene` made by `seawall run` in run_dir, from
+    its logs: None if there is no such finished run there (missing, stopped, not from t = 0,
+    or of another scene).
+
+    A run resumed after a stop (`seawall run --resume`) counts every LAMMPS call: a call
+    that was killed printed no total wall time, so its time is the elapsed loop time of its
+    last thermo line (short by the set-up and at most one thermo interval), and the steps it
+    made after its last restart file are made again by the next call (`redone_steps`)."""
     run_dir = Path(run_dir)
-    log_path, meta_path = run_dir / "log.lammps", run_dir / "run.json"
-    if not (log_path.is_file() and meta_path.is_file()):
+    logs, meta_path = _run_logs(run_dir), run_dir / "run.json"
+    if not (logs[-1].is_file() and meta_path.is_file()):
         return None
-    text = log_path.read_text()
-    wall = re.search(r"^Total wall time: (\d+):(\d\d):(\d\d)\s*$", text, re.M)
-    runs = parse_timing(text) if wall else []
     d = derived(scene)
-    if not runs or json.loads(meta_path.read_text()).get("derived") != json.loads(
-            json.dumps(d)) or sum(r.steps for r in runs) != d["n_steps"]:
+    # the run's own record of what it ran, as `seawall run` wrote it (pipeline.run_metadata)
+    written = json.loads(json.dumps(run_metadata(scene)["derived"]))
+    if json.loads(meta_path.read_text()).get("derived") != written:
+        return None
+    texts = [p.read_text() for p in logs]
+    wall = re.search(r"^Total wall time: (\d+):(\d\d):(\d\d)\s*$", texts[-1], re.M)
+    runs = parse_timing(texts[-1]) if wall else []
+    profiles = [rate_profile(t) for t in texts] if runs else []
+    # whole: the calls chain from step 0 to the scene's last step, the final one finished
+    if not runs or not all(len(s) > 1 for s, _ in profiles) or profiles[0][0][0] != 0 \
+            or profiles[-1][0][-1] != d["n_steps"] \
+            or any(nxt[0][0] > prev[0][-1] for prev, nxt in zip(profiles, profiles[1:])):
         return None
     h, m, sec = (int(g) for g in wall.groups())
+    killed_s = sum(cpu[-1] for _, cpu in profiles[:-1])
     # a machine suspended mid-run (a paused VM) shows as one thermo interval far longer than
     # the others: report the longest against the median, and the time without the excess
-    steps, elapsed = rate_profile(text)
-    gaps = np.diff(np.asarray(elapsed, dtype=float))
+    gaps = np.concatenate([np.diff(np.asarray(cpu, dtype=float)) for _, cpu in profiles])
     median = float(np.median(gaps)) if gaps.size else 0.0
     excess = float(np.sum(np.maximum(gaps - 20.0 * median, 0.0))) if median > 0 else 0.0
-    return {"run_dir": str(run_dir), "wall_s": 3600 * h + 60 * m + sec,
-            "loop_s": sum(r.loop_time for r in runs), "steps": d["n_steps"],
+    return {"run_dir": str(run_dir), "wall_s": 3600 * h + 60 * m + sec + killed_s,
+            "loop_s": sum(r.loop_time for r in runs) + killed_s, "steps": d["n_steps"],
             "atoms": runs[-1].atoms, "cpu_use": runs[-1].cpu_use,
+            "lammps_calls": len(logs), "logs": [p.name for p in logs],
+            "redone_steps": int(sum(prev[0][-1] - nxt[0][0]
+                                    for prev, nxt in zip(profiles, profiles[1:]))),
             "longest_thermo_interval_s": float(gaps.max()) if gaps.size else 0.0,
             "median_thermo_interval_s": median, "paused_s": excess}
+
+
+def paper_scene(scene_path: str | Path = PAPER_SCENE, dx: float | None = None) -> Scene:
+    """The scene of the time-to-solution measure: the paper scene at its own dx (or `dx`)."""
+    scene = load_scene(repo_root() / scene_path)
+    return scene if dx is None else scene.replace({"resolution.dx": dx})
+
+
+def record_measured(results: Path | str, paper_run: Path | str | None = None,
+                    log=print) -> dict:
+    """Add a finished whole run (measured_run) to the report a bench call wrote in `results`
+    (perf.json, perf.md) without running the bench again: the run is a measurement of its own,
+    the ratios stay those of that call. Raises ValueError if there is no report or the run is
+    not a finished whole run of the report's paper scene."""
+    results = Path(results)
+    if not (results / "perf.json").is_file():
+        raise ValueError(f"{results / 'perf.json'}: no perf report to add the run to "
+                         f"(run `seawall bench perf` first)")
+    report = json.loads((results / "perf.json").read_text())
+    run = repo_root() / PAPER_RUN if paper_run is None else Path(paper_run)
+    dx = report["paper"]["segment"]["dx"]
+    measured = measured_run(run, paper_scene(report.get("scene", PAPER_SCENE), dx))
+    if measured is None:
+        raise ValueError(f"{run}: no finished whole run (from step 0 to the last step) of the "
+                         f"paper scene at dx {dx:g} m")
+    measured["recorded"] = time.strftime("%Y-%m-%d %H:%M:%S")
+    report["paper"]["measured"] = measured
+    (results / "perf.json").write_text(json.dumps(report, indent=1, default=float) + "\n")
+    (results / "perf.md").write_text(markdown(report))
+    log(f"perf: whole run in {run}: {measured['wall_s'] / 60:.1f} min, added to "
+        f"{results / 'perf.md'}")
+    return measured
 
 
 # --------------------------------------------------------------------------------------------
@@ -521,7 +577,7 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
         raise ValueError(f"steps and paper_steps must be >= 10, got {steps}, {paper_steps}")
     report = {"command": " ".join(sys.argv), "versions": versions(), "load_start": _load(),
               "repeats": repeats, "tuning_repeats": tuning_repeats, "steps": steps,
-              "warm": warm,
+              "warm": warm, "scene": str(scene_path),
               "sizes": {}, "tuning": [], "targets": TARGETS,
               "started": time.strftime("%Y-%m-%d %H:%M:%S")}
     for dx in sizes:
@@ -609,9 +665,7 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
         for t in report["tuning"]:
             t["extra"]["vs_default"] = t["steps_per_s"] / ref
     # time to solution at paper resolution
-    scene = load_scene(repo_root() / scene_path)
-    if paper_dx is not None:
-        scene = scene.replace({"resolution.dx": paper_dx})
+    scene = paper_scene(scene_path, paper_dx)
     d = derived(scene)
     n = geometry.particle_counts(scene)["total"]
     log(f"perf: paper resolution dx = {scene.resolution.dx:g} m, {n} particles, "
@@ -643,8 +697,8 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
     log(f"perf: paper resolution {seg.steps_per_s:.1f} steps/s; extrapolated time to solution "
         f"{report['paper']['time_to_solution_min']:.0f} min")
     # a whole run of the same scene, if one finished (`seawall run SCENE --out runs/paper_full`)
-    measured = measured_run(repo_root() / "runs" / "paper_full" if paper_run is None
-                            else paper_run, scene)
+    measured = measured_run(repo_root() / PAPER_RUN if paper_run is None else paper_run,
+                            scene)
     report["paper"]["measured"] = measured
     if measured:
         log(f"perf: paper resolution, whole run in {measured['run_dir']}: "
