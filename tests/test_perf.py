@@ -254,6 +254,7 @@ def test_measured_run_reads_a_whole_run_only(tmp_path):
     assert m["wall_s"] == 3723 and m["steps"] == d["n_steps"] and m["loop_s"] == 3.25
     assert m["paused_s"] == 0.0 and m["longest_thermo_interval_s"] == 2.0
     assert (m["lammps_calls"], m["redone_steps"]) == (1, 0)
+    assert (m["disturbed_intervals"], m["disturbed_s"]) == (0, 0.0)
     # a thermo interval 1000x the others: a paused machine, reported with its excess
     paused = whole.replace(f"{d['n_steps']:10d}   0.4            3.25",
                            f"{d['n_steps']:10d}   0.4            1001.25")
@@ -261,6 +262,8 @@ def test_measured_run_reads_a_whole_run_only(tmp_path):
     m = P.measured_run(run, scene)
     assert m["longest_thermo_interval_s"] == 1000.0 and m["median_thermo_interval_s"] == 0.75
     assert m["paused_s"] == pytest.approx(1000.0 - 20 * 0.75)
+    assert (m["thermo_intervals"], m["disturbed_intervals"]) == (3, 1)
+    assert m["disturbed_s"] == pytest.approx(1000.0 - 0.75)
     (run / "log.lammps").write_text(whole)
     assert P.measured_run(run, scene.replace({"resolution.dx": 0.01})) is None  # other scene
     (run / "log.lammps").write_text(whole.split("Total wall time")[0])  # stopped: no total

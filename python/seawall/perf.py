@@ -205,6 +205,9 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
     gaps = np.concatenate([np.diff(np.asarray(cpu, dtype=float)) for _, cpu in profiles])
     median = float(np.median(gaps)) if gaps.size else 0.0
     excess = float(np.sum(np.maximum(gaps - 20.0 * median, 0.0))) if median > 0 else 0.0
+    # other work on the cores slows both ranks (each waits for the other): intervals over 3x
+    # the median, and what they took beyond the median rate
+    slow = gaps[gaps > 3.0 * median] if median > 0 else gaps[:0]
     return {"run_dir": str(run_dir), "wall_s": 3600 * h + 60 * m + sec + killed_s,
             "loop_s": sum(r.loop_time for r in runs) + killed_s, "steps": d["n_steps"],
             "atoms": runs[-1].atoms, "cpu_use": runs[-1].cpu_use,
@@ -212,7 +215,9 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
             "redone_steps": int(sum(prev[0][-1] - nxt[0][0]
                                     for prev, nxt in zip(profiles, profiles[1:]))),
             "longest_thermo_interval_s": float(gaps.max()) if gaps.size else 0.0,
-            "median_thermo_interval_s": median, "paused_s": excess}
+            "median_thermo_interval_s": median, "paused_s": excess,
+            "thermo_intervals": int(gaps.size), "disturbed_intervals": int(slow.size),
+            "disturbed_s": float(np.sum(slow - median))}
 
 
 def paper_scene(scene_path: str | Path = PAPER_SCENE, dx: float | None = None) -> Scene:
@@ -906,7 +911,15 @@ def markdown(r: dict) -> str:
               f"against a median {m['median_thermo_interval_s']:.2f} s: the machine paused "
               f"for about {m['paused_s'] / 60:.0f} min, without it "
               f"{(m['wall_s'] - m['paused_s']) / 60:.1f} min**"
-              if m.get("paused_s", 0.0) > 60.0 else "") + ".", ""] if m else
+              if m.get("paused_s", 0.0) > 60.0 else "")
+           + (f"; {m['disturbed_intervals']} of its {m['thermo_intervals']} thermo intervals "
+              f"took more than 3x the median (other work on the cores, or a pause), "
+              f"{m['disturbed_s'] / 60:.1f} min beyond the median rate: without them "
+              f"{(m['wall_s'] - m['disturbed_s']) / 60:.1f} min"
+              if m.get("disturbed_s", 0.0) > 0.0 else "")
+           + (f"; it ran in {m['lammps_calls']} LAMMPS calls ({', '.join(m['logs'])}: stopped "
+              f"and resumed, {m['redone_steps']} steps made twice)"
+              if m.get("lammps_calls", 1) > 1 else "") + ".", ""] if m else
           ["- measured: no finished whole run of this scene in runs/paper_full/ "
            "(`seawall run inputs/scenes/seawall_paper.toml --out runs/paper_full`; "
            f"~{p['time_to_solution_min']:.0f} min) when this report was made.", ""])
