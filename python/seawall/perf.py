@@ -904,7 +904,9 @@ def markdown(r: dict) -> str:
           + ", ".join(f"{k} {v:.1f} %" for k, v in seg["percent"].items()), ""]
     m = p.get("measured")
     L += ([f"- measured: the whole run in `{m['run_dir']}` ({m['steps']} steps, {m['atoms']} "
-           f"atoms at the end) took {m['wall_s'] / 60:.1f} min ({m['loop_s'] / 60:.1f} min "
+           f"atoms at the end"
+           + (f"; added {m['recorded']} by `--record-run`" if m.get("recorded") else "")
+           + f") took {m['wall_s'] / 60:.1f} min ({m['loop_s'] / 60:.1f} min "
            f"in the loop, CPU use {m['cpu_use']} %): "
            f"{m['wall_s'] / 60 / p['time_to_solution_min']:.2f}x the extrapolation"
            + (f"; **its longest thermo interval is {m['longest_thermo_interval_s']:.0f} s "
