@@ -10,9 +10,10 @@
      bed        lies below the bed line y_b(x) = slope max(0, x - xtoe) by
                 more than a tolerance,
      wall       lies behind the seawall face (x > xwall + tol) below its
-                crest,
+                crest, and has not come over the crest,
      paddle     lies behind the paddle face (x < x_p(t) - tol, x_p read from
-                the paddle fix) below the paddle top,
+                the paddle fix) below the paddle top, and has not come over
+                the top,
      density    has rho outside [rhomin, rhomax],
      speed      moves faster than vmax,
      noise      (the whole group) the rms of rho/rho0 - 1 exceeds a bound: a
@@ -29,6 +30,13 @@
 
    (for lost: "... step <n>: <k> of <m> atoms of group <g> are gone"),
    followed by the offender counts of every cause that fired.
+
+   Water thrown over the paddle top (or the seawall crest) lands behind it
+   without going through: each atom carries a bit per structure, set when a
+   check sees it above the top and cleared when one sees it in front below
+   the top. Behind and below with the bit set is spray, not a leak. The bits
+   move with their atoms between ranks and are kept in restart files, so a
+   resumed run knows which water came over.
 ------------------------------------------------------------------------- */
 
 #include "fix_sph_guard.h"
@@ -37,6 +45,7 @@
 #include "comm.h"
 #include "error.h"
 #include "group.h"
+#include "memory.h"
 #include "modify.h"
 #include "output.h"
 #include "update.h"
@@ -55,7 +64,7 @@ static const char *const cause_name[FixSPHGuard::NCAUSE] = {
 /* ---------------------------------------------------------------------- */
 
 FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), paddle_id(nullptr), paddle_fix(nullptr)
+    Fix(lmp, narg, arg), paddle_id(nullptr), paddle_fix(nullptr), over(nullptr)
 {
   rho_flag = vmax_flag = bed_flag = wall_flag = paddle_flag = noise_flag = 0;
   noise_rho0 = noise_max = 0.0;
@@ -146,7 +155,7 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
                style, rho_flag ? "rho" : "noise");
 
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 9;
   global_freq = 1;
   extvector = 0;
   ninitial = nchecks = 0;
@@ -155,12 +164,25 @@ FixSPHGuard::FixSPHGuard(LAMMPS *lmp, int narg, char **arg) :
   rhomin_seen = DBL_MAX;
   rhomax_seen = -DBL_MAX;
   noise_last = noise_peak = t_noise_peak = 0.0;
+  nover[0] = nover[1] = 0;
+
+  // per-atom bits, 0 for atoms that exist now or are created later; a fix of this ID and
+  // style defined after read_restart gets the bits back from the file (unpack_restart)
+  create_attribute = 1;
+  restart_peratom = 1;
+  FixSPHGuard::grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nmax; i++) over[i] = 0;
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
 }
 
 /* ---------------------------------------------------------------------- */
 
 FixSPHGuard::~FixSPHGuard()
 {
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(over);
   delete[] paddle_id;
 }
 
@@ -232,8 +254,9 @@ void FixSPHGuard::check()
   const double xwall_lim = xwall + wall_tol;
   const double xpad_lim = xp - paddle_tol;
 
-  // count[NCAUSE] = atoms of the group on this rank
-  bigint count[NCAUSE + 1] = {0};
+  // count[NCAUSE] = atoms of the group on this rank, [NCAUSE + 1], [NCAUSE + 2] = atoms behind
+  // the wall, the paddle that came over its top
+  bigint count[NCAUSE + 3] = {0};
   double vsq_here = 0.0, rlo = rhomin_seen, rhi = rhomax_seen;
   double dev2 = 0.0;    // sum of (rho/rho0 - 1)^2 (noise)
 
@@ -249,8 +272,18 @@ void FixSPHGuard::check()
       continue;
     }
     if (bed_flag && yi < slope * (xi > xtoe ? xi - xtoe : 0.0) - bed_tol) count[BED]++;
-    if (wall_flag && xi > xwall_lim && yi < ycrest) count[WALL]++;
-    if (paddle_flag && xi < xpad_lim && yi < ypaddle) count[PADDLE]++;
+    if (wall_flag) {
+      if (yi >= ycrest) over[i] |= OVER_WALL;
+      else if (xi <= xwall_lim) over[i] &= ~OVER_WALL;
+      else if (over[i] & OVER_WALL) count[NCAUSE + 1]++;
+      else count[WALL]++;
+    }
+    if (paddle_flag) {
+      if (yi >= ypaddle) over[i] |= OVER_PADDLE;
+      else if (xi >= xpad_lim) over[i] &= ~OVER_PADDLE;
+      else if (over[i] & OVER_PADDLE) count[NCAUSE + 2]++;
+      else count[PADDLE]++;
+    }
     if (rho_flag && (r < rhomin || r > rhomax)) count[DENSITY]++;
     if (vmax_flag && vsq > vmaxsq) count[SPEED]++;
     if (noise_flag) {
@@ -271,8 +304,10 @@ void FixSPHGuard::check()
     rhomax_seen = rhi;
   }
 
-  bigint all[NCAUSE + 1];
-  MPI_Allreduce(count, all, NCAUSE + 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  bigint all[NCAUSE + 3];
+  MPI_Allreduce(count, all, NCAUSE + 3, MPI_LMP_BIGINT, MPI_SUM, world);
+  nover[0] = all[NCAUSE + 1];
+  nover[1] = all[NCAUSE + 2];
   nchecks++;
   last_check_time = now();
 
@@ -356,10 +391,10 @@ void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
       severity = value = yb - yi;
       extra = yb;
     } else if (cause == WALL) {
-      if (!(xi > xwall + wall_tol && yi < ycrest)) continue;
+      if (!(xi > xwall + wall_tol && yi < ycrest) || (over[i] & OVER_WALL)) continue;
       severity = value = xi - xwall;
     } else if (cause == PADDLE) {
-      if (!(xi < xp - paddle_tol && yi < ypaddle)) continue;
+      if (!(xi < xp - paddle_tol && yi < ypaddle) || (over[i] & OVER_PADDLE)) continue;
       severity = value = xp - xi;
     } else if (cause == DENSITY) {
       if (!(r < rhomin || r > rhomax)) continue;
@@ -447,6 +482,8 @@ void FixSPHGuard::post_run()
   if (atom->rho_flag) seen += fmt::format(", rho in [{:.6g}, {:.6g}]", rho_all[0], rho_all[1]);
   if (noise_flag)
     seen += fmt::format(", rms(rho/rho0 - 1) peak {:.6g} at t = {:.9g}", noise_peak, t_noise_peak);
+  if (nover[1]) seen += fmt::format("; {} atoms behind the paddle came over its top", nover[1]);
+  if (nover[0]) seen += fmt::format("; {} atoms behind the wall came over its crest", nover[0]);
   if (comm->me == 0)
     utils::logmesg(lmp, "{}: {} checks every {} steps up to t = {:.9g}, step {}: no problem "
                    "found; {}\n", style, nchecks, every, last_check_time, update->ntimestep,
@@ -458,16 +495,82 @@ void FixSPHGuard::post_run()
    f_ID[3] = largest |v| seen at a check in this run, f_ID[4], f_ID[5] =
    lowest, highest rho seen (3-5 need a collective: all ranks call this),
    f_ID[6] = rms(rho/rho0 - 1) at the last check, f_ID[7] = its peak in this
-   run (0 without keyword noise)
+   run (0 without keyword noise), f_ID[8], f_ID[9] = atoms behind the wall,
+   the paddle that came over its top, at the last check
 ------------------------------------------------------------------------- */
 
 double FixSPHGuard::compute_vector(int n)
 {
   if (n == 0) return static_cast<double>(nchecks);
+  if (n == 7) return static_cast<double>(nover[0]);
+  if (n == 8) return static_cast<double>(nover[1]);
   if (n == 1) return last_check_time;
   if (n == 5) return noise_last;
   if (n == 6) return noise_peak;
   double vmax_all, t_vmax_all, rho_all[2];
   reduce_extremes(&vmax_all, &t_vmax_all, rho_all);
   return (n == 2) ? vmax_all : rho_all[n - 3];
+}
+
+/* ----------------------------------------------------------------------
+   per-atom bits: grow with the atom arrays, move with their atoms, and
+   go into restart files (one value per atom after the count)
+------------------------------------------------------------------------- */
+
+void FixSPHGuard::grow_arrays(int nmax)
+{
+  memory->grow(over, nmax, "sph/guard:over");
+}
+
+void FixSPHGuard::copy_arrays(int i, int j, int /*delflag*/)
+{
+  over[j] = over[i];
+}
+
+void FixSPHGuard::set_arrays(int i)
+{
+  over[i] = 0;
+}
+
+int FixSPHGuard::pack_exchange(int i, double *buf)
+{
+  buf[0] = static_cast<double>(over[i]);
+  return 1;
+}
+
+int FixSPHGuard::unpack_exchange(int nlocal, double *buf)
+{
+  over[nlocal] = static_cast<int>(buf[0]);
+  return 1;
+}
+
+int FixSPHGuard::pack_restart(int i, double *buf)
+{
+  buf[0] = 2.0;    // values for this fix, the count included
+  buf[1] = static_cast<double>(over[i]);
+  return 2;
+}
+
+void FixSPHGuard::unpack_restart(int nlocal, int nth)
+{
+  // skip the values of the fixes stored before this one
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  over[nlocal] = static_cast<int>(extra[nlocal][m + 1]);
+}
+
+int FixSPHGuard::size_restart(int /*nlocal*/)
+{
+  return 2;
+}
+
+int FixSPHGuard::maxsize_restart()
+{
+  return 2;
+}
+
+double FixSPHGuard::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * sizeof(int);
 }

@@ -29,8 +29,22 @@ class FixSPHGuard : public Fix {
   void post_run() override;
   double compute_vector(int) override;
 
+  // per-atom "came over the top" bits: they move with their atom and into restart files
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
   // causes, in the order in which they are reported when several occur at once
   enum { NONFINITE, LOST, BED, WALL, PADDLE, DENSITY, SPEED, NOISE, NCAUSE };
+  // bits of over[i]: seen above the crest / the paddle top since last seen in front below it
+  enum { OVER_WALL = 1, OVER_PADDLE = 2 };
 
  private:
   int every;                        // check every this many steps (and at output steps)
@@ -50,6 +64,8 @@ class FixSPHGuard : public Fix {
   double noise_last, noise_peak, t_noise_peak;  // rms(rho/rho0 - 1): last check, peak, when
   bigint nchecks;                   // checks done in this run
   double last_check_time;           // simulated time of the last check
+  int *over;                        // per atom: OVER_WALL | OVER_PADDLE bits
+  bigint nover[2];                  // atoms behind the wall / paddle that came over (last check)
 
   double now() const;
   void check();

@@ -161,6 +161,70 @@ def test_water_above_the_crest_or_the_paddle_top_is_not_through():
         lmp.close()
 
 
+def _over_then_behind(lmp):
+    """Atom 1 seen above the paddle top and atom 3 above the wall crest (one check), then both
+    set behind, below the top: spray that came over."""
+    lmp.commands_string(BASE)
+    for c in (*PADDLE, "set atom 1 x 0.5 y 1.2", "set atom 3 x 1.9 y 1.2", ALL_CHECKS, "run 0",
+              "set atom 1 x 0.1 y 0.5", "set atom 3 x 2.5 y 0.5"):
+        lmp.command(c)
+
+
+def test_spray_over_the_paddle_top_or_the_crest_is_not_a_leak():
+    lmp = new_lammps()
+    try:
+        _over_then_behind(lmp)
+        lmp.command("run 0")  # behind both, below their tops: no stop
+        assert lmp.extract_fix("g", 0, 1, 0) == 1.0
+        assert lmp.extract_fix("g", 0, 1, 7) == 1.0  # f_g[8]: behind the wall, came over
+        assert lmp.extract_fix("g", 0, 1, 8) == 1.0  # f_g[9]: behind the paddle, came over
+    finally:
+        lmp.close()
+
+
+@pytest.mark.parametrize("atom, front, cause", [(1, "x 0.5", "paddle"), (3, "x 1.9", "wall")])
+def test_water_seen_in_front_again_is_a_leak_when_it_gets_behind(atom, front, cause):
+    # seen in front below the top clears the bit: behind again (through) stops the run
+    behind = {1: "x 0.1", 3: "x 2.5"}[atom]
+    message = lmp_util.lammps_error(_over_then_behind, f"set atom {atom} {front}", "run 0",
+                                    f"set atom {atom} {behind}", "run 0")
+    stop = parse_guard(message)
+    assert (stop.cause, stop.atom) == (cause, atom), message
+    assert stop.offenders == {cause: 1}  # the other atom came over: not counted
+
+
+def test_came_over_bits_survive_a_restart(tmp_path):
+    restart = tmp_path / "over.restart"
+    lmp = new_lammps()
+    try:
+        _over_then_behind(lmp)
+        lmp.command(f"write_restart {restart}")
+    finally:
+        lmp.close()
+    resume = (f"read_restart {restart}", "fix pad paddle wave/paddle 0.3 0.0 -1.0 1.0")
+    lmp = new_lammps()
+    try:
+        for c in (*resume, ALL_CHECKS, "run 0"):  # the same fix ID: its bits come back
+            lmp.command(c)
+        assert (lmp.extract_fix("g", 0, 1, 7), lmp.extract_fix("g", 0, 1, 8)) == (1.0, 1.0)
+    finally:
+        lmp.close()
+    # another fix ID gets no bits from the file: both atoms count as through
+    stop = parse_guard(lmp_util.lammps_error("\n".join(resume), ALL_CHECKS.replace(
+        "fix g ", "fix g2 "), "run 0"))
+    assert stop.cause == "wall" and stop.offenders == {"wall": 1, "paddle": 1}
+
+
+@pytest.mark.mpi
+def test_came_over_bits_move_with_their_atom_between_ranks(tmp_path):
+    for ranks in (1, 2):
+        run = run_lammps(input=Path(__file__).parent / "inputs" / "guard_over_mpi.in",
+                         cwd=tmp_path / f"np{ranks}", np=ranks, timeout=120)
+        log = (tmp_path / f"np{ranks}" / "log.lammps").read_text()
+        assert re.search(r"^SEAWALL_OVER 1 1$", log, re.M), (ranks, log[-2000:])
+        assert "1 atoms behind the paddle came over its top" in log
+
+
 def test_nonfinite_velocity_names_the_lowest_atom_and_the_field():
     lmp = new_lammps()
     try:
