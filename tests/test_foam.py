@@ -73,7 +73,9 @@ def _vertices(text):
 
 
 def test_block_mesh_bottom_follows_the_bed_and_names_the_patches():
-    s = scene("seawall_paper", **{"resolution.dx": 0.1, "geometry.x_toe": 5.0})
+    # the bed rises less, the lid comes down to 11.83 m: the paddle must stay below it
+    s = scene("seawall_paper", **{"resolution.dx": 0.1, "geometry.x_toe": 5.0,
+                                  "geometry.paddle_height": 11.0})
     m = fc.plan_mesh(s)
     assert m.xs == (1.6, 5.0, 21.6)
     text = fc.block_mesh_dict(s, m)

@@ -73,7 +73,8 @@ def test_fluid_area_exact_and_numeric(paper_scene, tank_scene, paper_with):
     x = np.linspace(s.geometry.x0, G.x_wall(s), 200_001)
     numeric = np.trapezoid(G.still_water_depth(s, x), x)
     assert G.fluid_area(s) == pytest.approx(numeric, rel=1e-9)
-    s = paper_with({"geometry.x_toe": 11.6})  # flat for 10 m, then sloping
+    # flat for 10 m, then sloping: the lid comes down to 11.5 m, so does the paddle
+    s = paper_with({"geometry.x_toe": 11.6, "geometry.paddle_height": 11.0})
     x = np.linspace(s.geometry.x0, G.x_wall(s), 200_001)
     assert G.fluid_area(s) == pytest.approx(np.trapezoid(G.still_water_depth(s, x), x), rel=1e-9)
 
