@@ -200,3 +200,13 @@ def test_nothing_to_resume_is_a_clear_error(tmp_path, capsys):
     assert main(["run", "--resume", str(tmp_path)]) == 5
     assert "no complete restart file: there is none" in capsys.readouterr().err
     assert main(["run", str(SMALL), "--resume", str(tmp_path)]) == 2
+
+
+def test_run_logs_lists_kept_logs_in_the_order_written(tmp_path):
+    from seawall.resume import run_logs
+
+    for name in ("log.lammps.10", "log.lammps.2", "log.lammps.1", "log.lammps.bak", "lammps.out.1"):
+        (tmp_path / name).write_text("")
+    assert [p.name for p in run_logs(tmp_path)] == ["log.lammps.1", "log.lammps.2",
+                                                     "log.lammps.10", "log.lammps"]
+    assert [p.name for p in run_logs(tmp_path, "lammps.out")] == ["lammps.out.1", "lammps.out"]

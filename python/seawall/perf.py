@@ -43,6 +43,7 @@ from seawall import geometry
 from seawall.lammps import parse_thermo, run_lammps
 from seawall.pipeline import run_metadata, wave_input, write_run_json
 from seawall.provenance import versions
+from seawall.resume import run_logs
 from seawall.runtime import repo_root
 from seawall.scene import WALL_DUMP_FILES, Scene, derived, lammps_vars, load_scene
 
@@ -163,14 +164,6 @@ def slowdown(text: str, first_steps: int) -> dict:
             "factor": whole / first, "steps": steps[-1] - steps[0]}
 
 
-def _run_logs(run_dir: Path) -> list[Path]:
-    """The LAMMPS logs of a run directory in the order they were written: the logs a resume
-    kept (log.lammps.1, .2, ...; seawall.resume.keep_logs), then log.lammps."""
-    kept = sorted((p for p in run_dir.glob("log.lammps.*") if p.suffix[1:].isdigit()),
-                  key=lambda p: int(p.suffix[1:]))
-    return [*kept, run_dir / "log.lammps"]
-
-
 def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
     """The time to solution of a whole run of `scene` made by `seawall run` in run_dir, from
     its logs: None if there is no such finished run there (missing, stopped, not from t = 0,
@@ -181,7 +174,7 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
     last thermo line (short by the set-up and at most one thermo interval), and the steps it
     made after its last restart file are made again by the next call (`redone_steps`)."""
     run_dir = Path(run_dir)
-    logs, meta_path = _run_logs(run_dir), run_dir / "run.json"
+    logs, meta_path = run_logs(run_dir), run_dir / "run.json"
     if not (logs[-1].is_file() and meta_path.is_file()):
         return None
     d = derived(scene)

@@ -149,6 +149,15 @@ def keep_logs(run_dir: Path) -> int:
     return k
 
 
+def run_logs(run_dir: Path | str, name: str = "log.lammps") -> list[Path]:
+    """The logs `name` of a run directory in the order they were written: those keep_logs
+    kept (<name>.1, .2, ...), then <name> itself (which may not exist)."""
+    run_dir = Path(run_dir)
+    kept = sorted((p for p in run_dir.glob(f"{name}.*") if p.suffix[1:].isdigit()),
+                  key=lambda p: int(p.suffix[1:]))
+    return [*kept, run_dir / name]
+
+
 def prepare_resume(run_dir: Path | str) -> tuple[dict, RestartInfo]:
     """Check `run_dir`, pick its restart file and cut its outputs back to before that step.
 
