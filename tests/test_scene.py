@@ -76,7 +76,8 @@ def test_paper_lammps_vars(paper_scene):
     assert set(v) == set(
         "dx hfac rho0 c0 visc g xleft x0 L xtoe slope ds wall_h paddle_h ytop paddle A lambda "
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
-        "restart_every thermo_every fill adami vmax pairsph gauge_every walldump gauge_sel".split())
+        "restart_every thermo_every fill adami vmax pairsph gauge_every walldump gauge_sel "
+        "guard_mach".split())
     d = derived(paper_scene)
     assert v["paddle"] == "1"
     assert float(v["dt"]) == d["dt"]  # exact: repr round-trips
@@ -88,6 +89,18 @@ def test_paper_lammps_vars(paper_scene):
     assert v["snap_every"] == str(d["snapshot_every"]) and v["tend"] == "40.0"
     assert float(v["vmax"]) / float(v["c0"]) == pytest.approx(paper_scene.fluid.mach)
     assert all(isinstance(x, str) and " " not in x for x in v.values())
+    # the paper scene lets the guard pass its paddle-face jets up to c0 (seawall_paper.toml)
+    assert v["guard_mach"] == "1.0"
+
+
+def test_guard_speed_bound_defaults_to_half_c0_and_is_range_checked(paper_scene):
+    plain = paper_scene.replace({"guard": None})
+    assert plain.guard.speed_over_c0 == 0.5
+    assert lammps_vars(plain)["guard_mach"] == "0.5"
+    assert paper_scene.replace(speed_over_c0=0.75).guard.speed_over_c0 == 0.75
+    for bad in (0.0, -0.5, 1.5):
+        with pytest.raises(SceneError, match=r"guard\.speed_over_c0.*\(0, 1\]"):
+            paper_scene.replace(speed_over_c0=bad)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -21,7 +21,14 @@ change the density by ~v/c0 (water hammer), not by ~Mach^2 as a smooth flow does
   density change at 7x the design Mach (+-50 % at Mach 0.1), 2x what the healthy run reached.
 * speed below 0.5 c0 (Mach 0.5), 1.5x the healthy peak; a particle that fast hitting a wall
   makes a density change at the density bound.  (0.3 c0 stopped the healthy paper run at
-  t = 17 s on a 45.007 m/s spray particle.)
+  t = 17 s on a 45.007 m/s spray particle.)  0.5 is the default of the scene's
+  guard.speed_over_c0; the paper scene at paper resolution (dx = 0.0316 m) raises it to 1.0.
+  There the paddle retreats at up to 3 g (A omega^2 (1 - exp(lambda t))), faster than the
+  water can follow it with gauge pressure and no air: at t = 9.0 s a gap of 0.14 m (4.5 dx)
+  has opened at mid-depth.  The returning paddle closes it, and the water squirts up the
+  paddle face in a sheet 2-4 dx thick: at t = 9.38-9.43 s, 40-58 m/s at hundreds of
+  particles in one run and 77 m/s (0.52 c0, a guard stop) in another from the same t = 5 s
+  restart, with the density in [934, 1065] (inputs/scenes/seawall_paper.toml).
 * penetration tolerance dx/2 below the bed line, behind the seawall face (below its crest) and
   behind the paddle face (below its top): the boundary force holds the fluid about dx in front
   of a boundary, so dx/2 on the wrong side is through it.  The healthy run above had these
@@ -65,7 +72,6 @@ CAUSES = ("nonfinite", "lost", "bed", "wall", "paddle", "density", "speed", "noi
 """Guard causes in the order fix sph/guard reports them when several fire at once."""
 
 GUARD_K = 50.0        # density bound factor k [-]: rho0 (1 -+ k Mach^2)
-GUARD_MACH = 0.5      # speed bound / c0 [-]
 GUARD_TOL_DX = 0.5    # penetration tolerance / dx [-]
 GUARD_EVERY = 10      # steps between checks (fix sph/guard also checks every output step)
 GUARD_NOISE = 0.2     # density-noise bound above hydrostatic / design Mach [-]
@@ -182,7 +188,7 @@ def guard_settings(scene) -> dict:
         "guard_every": GUARD_EVERY,
         "guard_rhomin": scene.fluid.rho0 * (1.0 - band if band < 1.0 else 0.0),
         "guard_rhomax": scene.fluid.rho0 * (1.0 + band),
-        "guard_vmax": GUARD_MACH * d["c0"],
+        "guard_vmax": scene.guard.speed_over_c0 * d["c0"],
         "guard_noise_rms": hydrostatic_noise(scene) + GUARD_NOISE * mach,
         "guard_tol": tol,
         "ycrest": d["y_crest"],

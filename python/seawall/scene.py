@@ -43,7 +43,7 @@ from . import geometry as _geo
 from . import physics, waves
 
 __all__ = [
-    "Geometry", "Fluid", "Resolution", "PaddleLaw", "Walls", "Time", "Output", "Run", "Scene",
+    "Geometry", "Fluid", "Resolution", "PaddleLaw", "Walls", "Time", "Output", "Guard", "Run", "Scene",
     "Problem", "SceneError", "load_scene", "scene_from_dict", "with_overrides", "derived",
     "lammps_vars", "paddle_motion", "LAMMPS_VAR_NAMES", "MACH_MAX", "TAIT_GAMMA",
 ]
@@ -283,6 +283,22 @@ class Output:
 
 
 @dataclass(**_SECTION)
+class Guard:
+    """The run guard (fix sph/guard, seawall.guards): its speed bound.
+
+    speed_over_c0  the guard stops the run when a fluid particle is faster than this times c0
+                   [-].  Default 0.5 (why: seawall.guards); a scene that throws
+                   transient jets faster than that, which the run should get through, raises
+                   it (the density, noise and penetration checks stay as they are).
+    """
+
+    speed_over_c0: float = _num("-", "run guard's speed bound / c0", 0.5)
+
+    def __post_init__(self):
+        _coerce(self)
+
+
+@dataclass(**_SECTION)
 class Run:
     """How to run: ranks = number of MPI ranks (>= 1)."""
 
@@ -292,9 +308,9 @@ class Run:
 # Section table name -> class, in TOML order.  "paddle" is the only optional-to-None section.
 _SECTIONS: dict[str, type] = {
     "geometry": Geometry, "fluid": Fluid, "resolution": Resolution, "paddle": PaddleLaw,
-    "walls": Walls, "time": Time, "output": Output, "run": Run,
+    "walls": Walls, "time": Time, "output": Output, "guard": Guard, "run": Run,
 }
-_DEFAULTED_SECTIONS = {"walls": Walls, "run": Run}  # may be absent from a file
+_DEFAULTED_SECTIONS = {"walls": Walls, "guard": Guard, "run": Run}  # may be absent from a file
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -315,6 +331,7 @@ class Scene:
     output: Output
     paddle: PaddleLaw | None = None
     walls: Walls = field(default_factory=Walls)
+    guard: Guard = field(default_factory=Guard)
     run: Run = field(default_factory=Run)
 
     def __post_init__(self):
@@ -659,6 +676,9 @@ def _validate(s: Scene) -> list[Problem]:
     for n in ("output.snapshot_interval", "output.restart_interval", "output.thermo_interval"):
         check(n, lambda n=n: V(n) >= 0.0, "must be >= 0 s (0 = off)")
     check("run.ranks", lambda: V("run.ranks") >= 1, "must be >= 1")
+    check("guard.speed_over_c0", lambda: 0.0 < V("guard.speed_over_c0") <= 1.0,
+          "must be in (0, 1] (a fluid particle at the sound speed c0 is past any WCSPH "
+          "model)")
     check("output.wall_dump",
           lambda: V("output.wall_dump") != "binary" or V("output.restart_interval") == 0.0,
           "= 'binary' needs output.restart_interval = 0: LAMMPS does not append to a binary "
@@ -872,6 +892,7 @@ LAMMPS_VAR_NAMES = (
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
     "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "walldump", "gauge_sel",
+    "guard_mach",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -915,6 +936,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         # atom-style condition of the gauge bands, one word (wave.in's gauge dump group)
         "gauge_sel": "||".join(f"abs(x-{x!r})<{d['gauge_halfwidth']!r}"
                                for x in (scene.output.gauges or ())) or "none",
+        "guard_mach": scene.guard.speed_over_c0,
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: v if isinstance(v, str) else _lmp(v) for k, v in out.items()}
