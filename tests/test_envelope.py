@@ -16,6 +16,7 @@ def test_every_cell_is_a_valid_scene(parameter):
         s = E.cell_scene(parameter, value)
         assert s.run.ranks == 1 and s.time.t_end == E.T_END
         assert s.output.snapshot_interval == 0.0 and s.output.restart_interval == 0.0
+        assert s.guard.speed_over_c0 == 0.5  # the default guard, not the paper scene's 1.0
     s = E.cell_scene(parameter, E.SWEEPS[parameter][-1])
     expected = {"amplitude_factor": ("paddle", "amplitude", 0.5 * E.SWEEPS[parameter][-1]),
                 "omega": ("paddle", "omega", 15.0), "dx": ("resolution", "dx", 0.1),

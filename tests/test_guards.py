@@ -413,7 +413,8 @@ def test_a_run_past_the_cfl_limit_stops_with_the_guard(tmp_path):
 
 def test_a_run_just_past_the_stability_limit_is_stopped_for_noise(tmp_path):
     """The envelope's CFL 0.2 cell (paper scene, dx 0.2 m) passes every per-particle bound (its
-    worst particle reaches 35 m/s < 0.5 c0 = 75 m/s and rho in [689, 1184] inside [500, 1500])
+    worst particle reaches 35 m/s < 0.5 c0 = 75 m/s (the envelope's cells keep the default
+    speed bound) and rho in [689, 1184] inside [500, 1500])
     but fills the fluid with density noise: the noise bound stops it within its first second;
     the CFL 0.1 cell runs that second cleanly, well below the bound."""
     from seawall.envelope import cell_scene

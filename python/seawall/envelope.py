@@ -67,7 +67,10 @@ def cell_scene(parameter: str, value: float, t_end: float = T_END) -> Scene:
         "resolution.dx": p["dx"], "time.t_end": t_end, "time.cfl": p["cfl"],
         "fluid.mach": p["mach"], "paddle.amplitude": PAPER_A * p["amplitude_factor"],
         "paddle.omega": p["omega"], "output.snapshot_interval": 0.0,
-        "output.restart_interval": 0.0, "output.probe_rate": 20.0, "run.ranks": 1})
+        "output.restart_interval": 0.0, "output.probe_rate": 20.0, "run.ranks": 1,
+        # the envelope's verdicts are those of the default guard (0.5 c0), not of the paper
+        # scene's bound for its paper-resolution paddle jets
+        "guard.speed_over_c0": 0.5})
 
 
 def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END) -> Cell:
