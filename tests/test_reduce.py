@@ -408,6 +408,37 @@ def test_free_surface_of_still_water(tmp_path):
     assert s["x"][-1] == pytest.approx(P["x_wall"])
 
 
+def test_paddle_gap_measures_the_water_standing_off_the_paddle(tmp_path):
+    """A paddle column at x_p with the fill dx in front of it, except a band at mid-depth
+    where the first three columns are gone (the water has left the paddle by 4 dx) and the top
+    band whose only fluid lies beyond the reach; a second snapshot has no paddle."""
+    dx, xp = P["dx"], 0.3
+    fluid = lattice(x_wall=xp + 21 * dx, n_columns=20, y_top=0.48)  # columns xp + dx .. xp + 20 dx
+    away = (fluid["y"] >= 0.16) & (fluid["y"] < 0.24) & (fluid["x"] < xp + 3.5 * dx)
+    keep = ~away & (fluid["y"] < 0.40)
+    fluid = {k: v[keep] for k, v in fluid.items()}
+    fluid = concat(fluid, {"x": np.array([xp + 1.2]), "y": np.array([0.45]),
+                           "rho": np.array([1000.0]), "type": np.array([1])})  # beyond 1 m
+    ys = np.arange(1, 30) * 0.5 * dx
+    pad = {"x": np.full(ys.size, xp), "y": ys, "rho": np.full(ys.size, 1000.0),
+           "type": np.full(ys.size, 3)}
+    behind = {"x": np.array([xp - 0.5 * dx]), "y": np.array([0.05]), "rho": np.array([1000.0]),
+              "type": np.array([1])}  # fluid behind the face is not the gap's business
+    write_dump(tmp_path / "snap", [(0, concat(fluid, pad, behind)), (100, fluid)])
+    g = red.paddle_gap(tmp_path / "snap", dx, 0.48, P["dt"])
+    height = 4 * dx
+    np.testing.assert_allclose(g["y"], height * (np.arange(6) + 0.5))
+    np.testing.assert_allclose(g["time"], [0.0, 100 * P["dt"]])
+    assert g["x_paddle"][0] == pytest.approx(xp) and np.isnan(g["x_paddle"][1])
+    expected = np.array([dx, dx, 4 * dx, dx, dx, np.nan])  # band [0.16, 0.24): 4 dx; top: none
+    np.testing.assert_allclose(g["gap"][0], expected, rtol=1e-9)
+    assert np.all(np.isnan(g["gap"][1]))
+    with pytest.raises(ValueError, match="band_dx"):
+        red.paddle_gap(tmp_path / "snap", dx, 0.48, P["dt"], band_dx=0)
+    with pytest.raises(ValueError, match="y_top"):
+        red.paddle_gap(tmp_path / "snap", dx, -1.0, P["dt"])
+
+
 def test_reduce_run_records_truncation(tmp_path):
     write_run_dir(tmp_path, n_frames=5, truncate_last=40)
     from seawall.results import read_results

@@ -32,6 +32,8 @@ def test_reduced_run_has_the_layout(run_dir):
         assert f["wall/pressure_shepard"].shape == (8, len(P_probe(run_dir)))
         assert f["wall/valid"].dtype == bool
         assert f["paddle"].attrs["present"] and f["surface"].attrs["present"]
+        # the synthetic snapshots have no paddle particles: present, x_paddle NaN
+        assert f["paddle_gap"].attrs["present"] and np.isnan(f["paddle_gap/x_paddle"][()]).all()
 
 
 def P_probe(run_dir):

@@ -1174,6 +1174,55 @@ def free_surface(dump, dx: float, x_wall: float, dt: float, fluid_type: int = FL
     return out
 
 
+PADDLE_GAP_BAND_DX = 4  # height of paddle_gap's bands / dx [-]
+PADDLE_GAP_REACH = 1.0  # m: fluid farther than this in front of the paddle face is not counted
+
+
+def paddle_gap(dump, dx: float, y_top: float, dt: float, *, band_dx: int = PADDLE_GAP_BAND_DX,
+               reach: float = PADDLE_GAP_REACH, fluid_type: int = FLUID,
+               paddle_type: int = PADDLE):
+    """How far the water stands off the paddle face, per height band, from a snapshot dump.
+
+    A piston that retreats faster than the water can follow leaves a gap at its face (the
+    model has gauge pressure, no air, and a wall force that only repels): at paper resolution
+    the paper's paddle (3 g) opens 0.14 m at mid-depth, and the returning paddle closes it in
+    jets up its face (inputs/scenes/seawall_paper.toml, [guard]).  In each snapshot: x_paddle
+    the mean x of the paddle's particles (type `paddle_type`; they move as one), and in each
+    band [k b, (k + 1) b) of height b = band_dx dx from y = 0 to `y_top` the x of the nearest
+    fluid particle in front of the face (x_paddle < x < x_paddle + reach) minus x_paddle:
+    dx at rest (the fill's first column is dx in front of the face), more where the water has
+    left the paddle.  NaN where the band holds no such fluid, and in a snapshot without
+    paddle particles.  Returns dict(time [s], step, y [m] band centres, x_paddle [m],
+    gap [m] shape [time, y], warnings).
+    """
+    dx = _positive("dx", dx, "m")
+    y_top = _positive("y_top", y_top, "m")
+    reach = _positive("reach", reach, "m")
+    if int(band_dx) != band_dx or band_dx < 1:
+        raise ValueError(f"band_dx must be an integer >= 1 (bands of band_dx dx), got {band_dx!r}")
+    height = int(band_dx) * dx
+    nb = max(1, int(math.ceil(y_top / height - 1e-9)))
+    reader = dump if isinstance(dump, LammpsDump) else LammpsDump(dump, dt=dt)
+    reader.set_columns(("type", "x", "y"))
+    x_pad = np.full(reader.n_frames, np.nan)
+    gap = np.full((reader.n_frames, nb), np.inf)
+    for fr in reader:
+        pad = fr["type"] == paddle_type
+        if not pad.any():
+            continue
+        xp = x_pad[fr.frame] = float(np.mean(fr["x"][pad]))
+        x, y = fr["x"], fr["y"]
+        front = (fr["type"] == fluid_type) & (x > xp) & (x < xp + reach) & (y >= 0.0)
+        b = np.floor(y[front] / height).astype(np.int64)
+        ok = b < nb
+        np.minimum.at(gap[fr.frame], b[ok], x[front][ok] - xp)
+    out = {"time": reader.times.astype(float), "step": reader.steps.copy(),
+           "y": height * (np.arange(nb) + 0.5), "x_paddle": x_pad,
+           "gap": np.where(np.isfinite(gap), gap, np.nan), "warnings": list(reader.warnings)}
+    reader.close()
+    return out
+
+
 _REQUIRED_DERIVED = ("rho0", "c0", "gamma", "g", "h", "mass", "dt", "x_wall", "y_wall_toe",
                      "y_swl", "probe_heights", "dx")
 
@@ -1196,7 +1245,9 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
     """Reduce a run directory to results.h5 (or `output`) and return its path.
 
     Reads run.json, runs :class:`WallPressure` on dump.wall.lammpstrj(.gz), reads paddle.dat
-    (if present), computes the free surface from dump.snap.lammpstrj(.gz) (if present) and
+    (if present), computes the free surface and, for a run with a paddle, the water's
+    stand-off from the paddle face (:func:`paddle_gap`) from dump.snap.lammpstrj(.gz) (if
+    present) and
     writes everything with :func:`seawall.results.write_results`.  kernel None: the run's
     own (run.json derived kernel, "lucy" for runs that predate it).  probe_offset [m] sets the
     probes back from the wall face into the fluid (x_wall - probe_offset): with the offset at
@@ -1271,6 +1322,13 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
             snap_path, d["dt"], lambda reader: free_surface(reader, d["dx"], d["x_wall"], d["dt"]))
         warnings += surface.pop("warnings")
 
+    gap = None
+    if snap_path is not None and d.get("paddle"):
+        gap, gap_corrupt = _good_frames(
+            snap_path, d["dt"], lambda reader: paddle_gap(reader, d["dx"], d["y_swl"], d["dt"]))
+        warnings += gap.pop("warnings")
+        snap_corrupt = snap_corrupt or gap_corrupt
+
     gauges = None
     gauge_path = find_dump(run_dir, GAUGE_DUMP)
     gauge_corrupt = None
@@ -1290,6 +1348,7 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
     attrs["probe_offset"] = float(probe_offset)
     attrs["n_frames"] = int(wp.n_frames)
     res.write_results(out, wall=wp.results, paddle=paddle, surface=surface, gauges=gauges,
+                      paddle_gap=gap,
                       scene=meta.get("scene", {}), run_versions=meta.get("versions", {}),
                       attrs=attrs, warnings=warnings)
     for err, kept in ((corrupt, int(wp.n_frames)),

@@ -7,8 +7,9 @@ reduction, plus ``run``: the versions run.json recorded), ``created`` (UTC, ISO 
 ``format`` / ``format_version``, ``warnings_json`` (e.g. a truncated dump) and the reduction
 parameters (kernel, h, support, alpha_cut, wet_threshold, x_wall, ...).
 
-Groups ``/paddle``, ``/surface`` and ``/gauges`` always exist; their attribute ``present`` is
-False (and their datasets empty) when the run had no paddle, no snapshot dump or no gauges.
+Groups ``/paddle``, ``/surface``, ``/paddle_gap`` and ``/gauges`` always exist; their attribute
+``present`` is False (and their datasets empty) when the run had no paddle, no snapshot dump
+(``/paddle_gap``: either) or no gauges.
 
 Conventions: pressures are NaN where ``/wall/valid`` is False (dry probe); force and moment
 integrate the wet probes only (dry probes count as p = 0) over the probe span, trapezoid rule.
@@ -26,7 +27,7 @@ import h5py
 import numpy as np
 
 FORMAT = "seawall-results"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: /paddle_gap
 
 # path -> (units, description, ndim); "1" = dimensionless / count / flag.
 LAYOUT = {
@@ -67,6 +68,15 @@ LAYOUT = {
     "surface/x": ("m", "centres of the dx-wide bins x_wall - k dx", 1),
     "surface/eta": ("m", "free-surface height y: highest fluid particle in the bin + dx/2; "
                     "NaN in empty bins; shape [time, x]", 2),
+    "paddle_gap/time": ("s", "time of the full snapshots", 1),
+    "paddle_gap/step": ("1", "LAMMPS time step of the full snapshots", 1),
+    "paddle_gap/y": ("m", "centres of the height bands (4 dx high, from y = 0 to the "
+                     "still-water level) in front of the paddle face", 1),
+    "paddle_gap/x_paddle": ("m", "paddle face x in the snapshot (mean x of its particles)", 1),
+    "paddle_gap/gap": ("m", "x of the nearest fluid particle in front of the paddle face in "
+                       "the band, minus x_paddle: dx at rest, more where the water has left "
+                       "the paddle (seawall.reduce.paddle_gap); NaN: no fluid within 1 m; "
+                       "shape [time, y]", 2),
     "gauges/time": ("s", "time of the wave-gauge dump frames", 1),
     "gauges/step": ("1", "LAMMPS time step of the wave-gauge dump frames", 1),
     "gauges/x": ("m", "x of each wave gauge (scene output.gauges)", 1),
@@ -75,7 +85,7 @@ LAYOUT = {
                    "shape [time, gauge]", 2),
 }
 
-GROUPS = ("wall", "paddle", "surface", "gauges")
+GROUPS = ("wall", "paddle", "surface", "paddle_gap", "gauges")
 ROOT_ATTRS = ("format", "format_version", "scene_json", "versions_json", "created",
               "warnings_json")
 
@@ -127,20 +137,22 @@ def _json(obj) -> str:
     return json.dumps(obj, default=default, sort_keys=True)
 
 
-def write_results(path, *, wall, paddle=None, surface=None, gauges=None, scene=None,
-                  run_versions=None, attrs=None, warnings=()) -> Path:
+def write_results(path, *, wall, paddle=None, surface=None, gauges=None, paddle_gap=None,
+                  scene=None, run_versions=None, attrs=None, warnings=()) -> Path:
     """Write one run's results to `path` (overwritten) and return it.
 
     wall : mapping with every ``wall/*`` name of LAYOUT (e.g. ``WallPressure.results``).
     paddle : mapping with time, step, x_commanded, x_measured, v_measured, or None.
     surface : mapping with time, step, x, eta, or None.
     gauges : mapping with time, step, x, eta (wave gauges), or None.
+    paddle_gap : mapping with time, step, y, x_paddle, gap (seawall.reduce.paddle_gap), or None.
     scene : the resolved scene dict (run.json "scene"); run_versions: run.json "versions".
     attrs : extra scalar root attributes (reduction parameters); warnings: list of strings.
     """
     path = Path(path)
     groups = {g: _group_data(g, d) for g, d in (("wall", wall), ("paddle", paddle),
-                                                ("surface", surface), ("gauges", gauges))}
+                                                ("surface", surface),
+                                                ("paddle_gap", paddle_gap), ("gauges", gauges))}
     if not groups["wall"][0]:
         raise ValueError("write_results: wall data is required")
     versions = library_versions()
@@ -284,6 +296,13 @@ def check_layout(path) -> list[str]:
             for name in ("step", "x_commanded", "x_measured", "v_measured"):
                 if f[f"paddle/{name}"].shape != (npd,):
                     problems.append(f"/paddle/{name} shape mismatch with /paddle/time")
+            nt, ny = f["paddle_gap/time"].shape[0], f["paddle_gap/y"].shape[0]
+            if f["paddle_gap/gap"].shape != (nt, ny):
+                problems.append(f"/paddle_gap/gap shape {f['paddle_gap/gap'].shape}, "
+                                f"expected {(nt, ny)}")
+            for name in ("step", "x_paddle"):
+                if f[f"paddle_gap/{name}"].shape != (nt,):
+                    problems.append(f"/paddle_gap/{name} shape mismatch with /paddle_gap/time")
             for g in ("surface", "gauges"):  # both: time, step, x and eta [time, x]
                 nt, nx = f[f"{g}/time"].shape[0], f[f"{g}/x"].shape[0]
                 if f[f"{g}/eta"].shape != (nt, nx):
