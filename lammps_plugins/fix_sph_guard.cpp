@@ -8,7 +8,8 @@
      nonfinite  has a NaN or inf in x, v or rho,
      lost       is gone (the group holds fewer atoms than at the start),
      bed        lies below the bed line y_b(x) = slope max(0, x - xtoe) by
-                more than a tolerance,
+                more than a tolerance (not behind the seawall, where there is
+                no bed: water over the crest falls there),
      wall       lies behind the seawall face (x > xwall + tol) below its
                 crest, and has not come over the crest,
      paddle     lies behind the paddle face (x < x_p(t) - tol, x_p read from
@@ -271,7 +272,7 @@ void FixSPHGuard::check()
       count[NONFINITE]++;
       continue;
     }
-    if (bed_flag && yi < slope * (xi > xtoe ? xi - xtoe : 0.0) - bed_tol) count[BED]++;
+    if (below_bed(xi, yi)) count[BED]++;
     if (wall_flag) {
       if (yi >= ycrest) over[i] |= OVER_WALL;
       else if (xi <= xwall_lim) over[i] &= ~OVER_WALL;
@@ -386,8 +387,8 @@ void FixSPHGuard::stop(const bigint *all, bigint ngroup, double xp)
     } else if (!finite) {
       continue;
     } else if (cause == BED) {
-      const double yb = slope * (xi > xtoe ? xi - xtoe : 0.0);
-      if (!(yi < yb - bed_tol)) continue;
+      if (!below_bed(xi, yi)) continue;
+      const double yb = bed_y(xi);
       severity = value = yb - yi;
       extra = yb;
     } else if (cause == WALL) {

@@ -68,6 +68,12 @@ class FixSPHGuard : public Fix {
   bigint nover[2];                  // atoms behind the wall / paddle that came over (last check)
 
   double now() const;
+  double bed_y(double xi) const { return slope * (xi > xtoe ? xi - xtoe : 0.0); }
+  // the bed ends at the seawall: behind it (x > xwall + tol) the wall check decides
+  bool below_bed(double xi, double yi) const
+  {
+    return bed_flag && !(wall_flag && xi > xwall + wall_tol) && yi < bed_y(xi) - bed_tol;
+  }
   void check();
   void reduce_extremes(double *vmax_all, double *t_vmax_all, double *rho_all);
   [[noreturn]] void stop(const bigint *count, bigint ngroup, double xp);

@@ -182,6 +182,22 @@ def test_spray_over_the_paddle_top_or_the_crest_is_not_a_leak():
         lmp.close()
 
 
+def test_behind_the_seawall_there_is_no_bed():
+    """Spray that came over the crest falls behind the wall below the line of the bed (which
+    ends at the wall; the paper run at dx 0.0316 was stopped so at t = 19.79 s): no stop.
+    Water that got there through the wall is a wall stop, not a bed stop."""
+    lmp = new_lammps()
+    try:
+        _over_then_behind(lmp)
+        lmp.command("set atom 3 x 2.5 y 0.0")  # y_b(2.5) = 0.15: 0.15 below the bed line
+        lmp.command("run 0")
+        assert lmp.extract_fix("g", 0, 1, 0) == 1.0 and lmp.extract_fix("g", 0, 1, 7) == 1.0
+    finally:
+        lmp.close()
+    stop = guard_stop("set atom 3 x 2.5 y 0.0")
+    assert (stop.cause, stop.atom) == ("wall", 3) and stop.offenders == {"wall": 1}, stop.line
+
+
 @pytest.mark.parametrize("atom, front, cause", [(1, "x 0.5", "paddle"), (3, "x 1.9", "wall")])
 def test_water_seen_in_front_again_is_a_leak_when_it_gets_behind(atom, front, cause):
     # seen in front below the top clears the bit: behind again (through) stops the run
