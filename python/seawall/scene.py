@@ -43,8 +43,8 @@ from . import geometry as _geo
 from . import physics, waves
 
 __all__ = [
-    "Geometry", "Fluid", "Resolution", "PaddleLaw", "Walls", "Time", "Output", "Guard", "Run", "Scene",
-    "Problem", "SceneError", "load_scene", "scene_from_dict", "with_overrides", "derived",
+    "Geometry", "Fluid", "Resolution", "PaddleLaw", "Walls", "Time", "Output", "Guard", "Run",
+    "Scene", "Problem", "SceneError", "load_scene", "scene_from_dict", "with_overrides", "derived",
     "lammps_vars", "paddle_motion", "LAMMPS_VAR_NAMES", "MACH_MAX", "TAIT_GAMMA",
 ]
 
