@@ -60,10 +60,10 @@ class Progress:
     def __init__(self, t_end: float, stream=None, every: float = 5.0):
         # None: sys.stderr as it is when the run starts (not when this module was imported)
         self.t_end, self.stream, self.every = t_end, stream or sys.stderr, every
-        self.start = time.perf_counter()
         self.last_print = -1e9
         self.columns: list[str] | None = None
-        self.first: tuple[float, float] | None = None  # (step, wall time) at the first thermo line
+        # (step, simulated time, wall time) at the first thermo line: a resumed run starts at t > 0
+        self.first: tuple[float, float, float] | None = None
 
     def __call__(self, line: str) -> None:
         words = line.split()
@@ -80,14 +80,15 @@ class Progress:
             return
         now = time.perf_counter()
         if self.first is None:
-            self.first = (step, now)
+            self.first = (step, t, now)
             return
         if now - self.last_print < self.every and t < self.t_end:
             return
         self.last_print = now
-        elapsed = now - self.first[1]
-        rate = (step - self.first[0]) / elapsed if elapsed > 0 else float("nan")
-        sim_rate = t / (now - self.start) if now > self.start else float("nan")
+        step0, t0, wall0 = self.first
+        elapsed = now - wall0
+        rate = (step - step0) / elapsed if elapsed > 0 else float("nan")
+        sim_rate = (t - t0) / elapsed if elapsed > 0 else float("nan")
         eta = (self.t_end - t) / sim_rate if sim_rate > 0 else float("nan")
         self.stream.write(f"  t = {t:8.3f} / {self.t_end:g} s   {rate:9.0f} steps/s   "
                           f"ETA {eta / 60:6.1f} min\n")
