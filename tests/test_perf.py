@@ -253,7 +253,7 @@ def test_measured_run_reads_a_whole_run_only(tmp_path):
     m = P.measured_run(run, scene)
     assert m["wall_s"] == 3723 and m["steps"] == d["n_steps"] and m["loop_s"] == 3.25
     assert m["paused_s"] == 0.0 and m["longest_thermo_interval_s"] == 2.0
-    assert (m["lammps_calls"], m["redone_steps"]) == (1, 0)
+    assert (m["lammps_calls"], m["redone_steps"], m["redone_s"]) == (1, 0, 0.0)
     assert (m["disturbed_intervals"], m["disturbed_s"]) == (0, 0.0)
     # a thermo interval 1000x the others: a paused machine, reported with its excess
     paused = whole.replace(f"{d['n_steps']:10d}   0.4            3.25",
@@ -286,6 +286,7 @@ def test_measured_run_adds_the_calls_of_a_resumed_run(tmp_path):
     assert (m["lammps_calls"], m["logs"]) == (2, ["log.lammps.1", "log.lammps"])
     assert m["redone_steps"] == 1000
     assert m["wall_s"] == pytest.approx(4 + 1.25) and m["loop_s"] == pytest.approx(3.25 + 1.25)
+    assert m["redone_s"] == pytest.approx(1.25 - 0.5)  # steps 1000-2000 of the killed call
     # a resumed call that starts after the killed one's last step leaves a hole: not whole
     (run / "log.lammps.1").write_text(killed.split("      2000")[0])  # thermo to step 1000
     (run / "log.lammps").write_text(resumed.replace("      1000   0.1            0",
@@ -323,7 +324,21 @@ def test_record_measured_adds_a_whole_run_to_a_report(tiny_report, tmp_path):
         "paper"]["measured"]["wall_s"] == 125
     summary = (results / "perf.md").read_text().split("## Summary")[1].split("##")[0]
     assert len(re.findall(r"^\| ", summary, re.M)) == 2 + 7  # + the measured row
-    assert "**measured**" in summary and "2 min" in summary
+    assert "**measured**" in summary and "2 min" in summary and "as run" not in summary
+    # stopped at step 2000 and resumed from step 1000: the steps 1000-2000 (0.75 s of the
+    # first call) are counted once in the summary, the time as run is given next to it
+    whole = (run / "log.lammps").read_text()
+    (run / "log.lammps.1").write_text(LOG.split("      4000")[0])
+    (run / "log.lammps").write_text(
+        whole.replace("         0   0              0\n", "").replace(
+            "      1000   0.1            0.5", "      1000   0.1            0")
+        .replace("Total wall time: 0:02:05", "Total wall time: 0:03:00"))
+    m = P.record_measured(results, run, log=lambda msg: None)
+    assert m["wall_s"] == pytest.approx(181.25) and m["redone_s"] == pytest.approx(0.75)
+    md = (results / "perf.md").read_text()
+    summary = md.split("## Summary")[1].split("##")[0]
+    assert "3 min (3 min as run, 1000 steps made twice)" in summary
+    assert "without them **3.0 min**" in md
     with pytest.raises(ValueError, match="no perf report"):
         P.record_measured(tmp_path / "empty", run, log=lambda msg: None)
 

@@ -207,6 +207,10 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
             "lammps_calls": len(logs), "logs": [p.name for p in logs],
             "redone_steps": int(sum(prev[0][-1] - nxt[0][0]
                                     for prev, nxt in zip(profiles, profiles[1:]))),
+            # what those steps took in the call that made them first: without it, the time of
+            # one uninterrupted run
+            "redone_s": float(sum(prev[1][-1] - np.interp(nxt[0][0], prev[0], prev[1])
+                                  for prev, nxt in zip(profiles, profiles[1:]))),
             "longest_thermo_interval_s": float(gaps.max()) if gaps.size else 0.0,
             "median_thermo_interval_s": median, "paused_s": excess,
             "thermo_intervals": int(gaps.size), "disturbed_intervals": int(slow.size),
@@ -778,10 +782,15 @@ def markdown(r: dict) -> str:
     p = r["paper"]
     if p.get("measured"):
         m = p["measured"]
+        # a stopped and resumed run: the time of one uninterrupted run, the steps made twice
+        # counted once
+        once = (m["wall_s"] - m.get("redone_s", 0.0)) / 60
+        as_run = (f" ({m['wall_s'] / 60:.0f} min as run, {m['redone_steps']} steps made twice)"
+                  if m.get("redone_s", 0.0) > 0 else "")
         L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} "
                  f"s, {RANKS} ranks), **measured** (`{m['run_dir']}`) | {p['segment']['dx']:g} | "
-                 f"{m['wall_s'] / 60:.0f} min | | <= {T['time_to_solution_min']:.0f} min | "
-                 f"{_mark(m['wall_s'] / 60, T['time_to_solution_min'], higher=False)} |")
+                 f"{once:.0f} min{as_run} | | <= {T['time_to_solution_min']:.0f} min | "
+                 f"{_mark(once, T['time_to_solution_min'], higher=False)} |")
     L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} s, "
              f"{RANKS} ranks), **extrapolated** | {p['segment']['dx']:g} | "
              f"{p['time_to_solution_min']:.0f} min | {p['time_to_solution_cpu_min']:.0f} min | "
@@ -899,6 +908,8 @@ def markdown(r: dict) -> str:
     L += ([f"- measured: the whole run in `{m['run_dir']}` ({m['steps']} steps, {m['atoms']} "
            f"atoms at the end"
            + (f"; added {m['recorded']} by `--record-run`" if m.get("recorded") else "")
+           + (f"; the extrapolation's scene had {p['particles']}"
+              if m["atoms"] != p["particles"] else "")
            + f") took {m['wall_s'] / 60:.1f} min ({m['loop_s'] / 60:.1f} min "
            f"in the loop, CPU use {m['cpu_use']} %): "
            f"{m['wall_s'] / 60 / p['time_to_solution_min']:.2f}x the extrapolation"
@@ -913,7 +924,11 @@ def markdown(r: dict) -> str:
               f"{(m['wall_s'] - m['disturbed_s']) / 60:.1f} min"
               if m.get("disturbed_s", 0.0) > 0.0 else "")
            + (f"; it ran in {m['lammps_calls']} LAMMPS calls ({', '.join(m['logs'])}: stopped "
-              f"and resumed, {m['redone_steps']} steps made twice)"
+              f"and resumed, {m['redone_steps']} steps made twice, which took "
+              f"{m['redone_s'] / 60:.1f} min the first time: without them "
+              f"**{(m['wall_s'] - m['redone_s']) / 60:.1f} min**, "
+              f"{(m['wall_s'] - m['redone_s']) / 60 / p['time_to_solution_min']:.2f}x the "
+              f"extrapolation)"
               if m.get("lammps_calls", 1) > 1 else "") + ".", ""] if m else
           ["- measured: no finished whole run of this scene in runs/paper_full/ "
            "(`seawall run inputs/scenes/seawall_paper.toml --out runs/paper_full`; "
