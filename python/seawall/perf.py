@@ -726,6 +726,12 @@ def _mark(value: float, target: float, higher: bool = True) -> str:
     return "met" if ok else "**missed**"
 
 
+def _once_min(m: dict) -> float:
+    """A measured run's time [min] with the steps a stopped and resumed run made twice
+    counted once: the time of one uninterrupted run."""
+    return (m["wall_s"] - m.get("redone_s", 0.0)) / 60
+
+
 def markdown(r: dict) -> str:
     T = r["targets"]
     L = ["# Performance of the seawall pipeline", "",
@@ -782,9 +788,7 @@ def markdown(r: dict) -> str:
     p = r["paper"]
     if p.get("measured"):
         m = p["measured"]
-        # a stopped and resumed run: the time of one uninterrupted run, the steps made twice
-        # counted once
-        once = (m["wall_s"] - m.get("redone_s", 0.0)) / 60
+        once = _once_min(m)
         as_run = (f" ({m['wall_s'] / 60:.0f} min as run, {m['redone_steps']} steps made twice)"
                   if m.get("redone_s", 0.0) > 0 else "")
         L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} "
@@ -926,9 +930,8 @@ def markdown(r: dict) -> str:
            + (f"; it ran in {m['lammps_calls']} LAMMPS calls ({', '.join(m['logs'])}: stopped "
               f"and resumed, {m['redone_steps']} steps made twice, which took "
               f"{m['redone_s'] / 60:.1f} min the first time: without them "
-              f"**{(m['wall_s'] - m['redone_s']) / 60:.1f} min**, "
-              f"{(m['wall_s'] - m['redone_s']) / 60 / p['time_to_solution_min']:.2f}x the "
-              f"extrapolation)"
+              f"**{_once_min(m):.1f} min**, "
+              f"{_once_min(m) / p['time_to_solution_min']:.2f}x the extrapolation)"
               if m.get("lammps_calls", 1) > 1 else "") + ".", ""] if m else
           ["- measured: no finished whole run of this scene in runs/paper_full/ "
            "(`seawall run inputs/scenes/seawall_paper.toml --out runs/paper_full`; "
