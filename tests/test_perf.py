@@ -255,6 +255,12 @@ def test_measured_run_reads_a_whole_run_only(tmp_path):
     assert m["paused_s"] == 0.0 and m["longest_thermo_interval_s"] == 2.0
     assert (m["lammps_calls"], m["redone_steps"], m["redone_s"]) == (1, 0, 0.0)
     assert (m["disturbed_intervals"], m["disturbed_s"]) == (0, 0.0)
+    assert m["run_dir"] == str(run)  # outside the checkout: as given
+    # the loop time per eighth of the simulated time, from the thermo columns Time and CPU
+    assert m["interval_s"] == pytest.approx(0.05)
+    assert m["cost_per_interval_s"] == pytest.approx([0.25, 0.25, 0.375, 0.375] + [0.5] * 4)
+    assert m["last_call"] == {"steps": d["n_steps"], "percent": P.parse_timing(whole)[0].percent,
+                              "neighbor_builds": 235, "dangerous_builds": 0}
     # a thermo interval 1000x the others: a paused machine, reported with its excess
     paused = whole.replace(f"{d['n_steps']:10d}   0.4            3.25",
                            f"{d['n_steps']:10d}   0.4            1001.25")
@@ -287,6 +293,10 @@ def test_measured_run_adds_the_calls_of_a_resumed_run(tmp_path):
     assert m["redone_steps"] == 1000
     assert m["wall_s"] == pytest.approx(4 + 1.25) and m["loop_s"] == pytest.approx(3.25 + 1.25)
     assert m["redone_s"] == pytest.approx(1.25 - 0.5)  # steps 1000-2000 of the killed call
+    # each stretch of simulated time costs what the call that made it first took: t 0-0.1 s
+    # from the killed call, the rest from the resumed one; together the loop time counted once
+    assert m["cost_per_interval_s"] == pytest.approx([0.25, 0.25, 0.625, 0.625] + [0.5] * 4)
+    assert sum(m["cost_per_interval_s"]) == pytest.approx(m["loop_s"] - m["redone_s"])
     # a resumed call that starts after the killed one's last step leaves a hole: not whole
     (run / "log.lammps.1").write_text(killed.split("      2000")[0])  # thermo to step 1000
     (run / "log.lammps").write_text(resumed.replace("      1000   0.1            0",
@@ -337,8 +347,13 @@ def test_record_measured_adds_a_whole_run_to_a_report(tiny_report, tmp_path):
     assert m["wall_s"] == pytest.approx(181.25) and m["redone_s"] == pytest.approx(0.75)
     md = (results / "perf.md").read_text()
     summary = md.split("## Summary")[1].split("##")[0]
-    assert "3 min (3 min as run, 1000 steps made twice)" in summary
+    assert "3 min (3 min as run, 1,000 steps made twice)" in summary
     assert "without them **3.0 min**" in md
+    # the cost of each eighth of the simulated time and the final call's profile
+    assert ("- LAMMPS loop time per 0.05 s simulated, in order: "
+            "0.25 / 0.25 / 0.625 / 0.625 / 0.5 / 0.5 / 0.5 / 0.5 s") in md
+    assert (f"- timer breakdown of the final call ({n:,} steps): Pair 67.7 %, Neigh 9.5 %"
+            in md) and "235 neighbour builds, 0 dangerous" in md
     with pytest.raises(ValueError, match="no perf report"):
         P.record_measured(tmp_path / "empty", run, log=lambda msg: None)
 

@@ -193,6 +193,7 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
         return None
     h, m, sec = (int(g) for g in wall.groups())
     killed_s = sum(cpu[-1] for _, cpu in profiles[:-1])
+    last = runs[-1]
     # a machine suspended mid-run (a paused VM) shows as one thermo interval far longer than
     # the others: report the longest against the median, and the time without the excess
     gaps = np.concatenate([np.diff(np.asarray(cpu, dtype=float)) for _, cpu in profiles])
@@ -201,7 +202,7 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
     # other work on the cores slows both ranks (each waits for the other): intervals over 3x
     # the median, and what they took beyond the median rate
     slow = gaps[gaps > 3.0 * median] if median > 0 else gaps[:0]
-    return {"run_dir": str(run_dir), "wall_s": 3600 * h + 60 * m + sec + killed_s,
+    return {"run_dir": _shown(run_dir), "wall_s": 3600 * h + 60 * m + sec + killed_s,
             "loop_s": sum(r.loop_time for r in runs) + killed_s, "steps": d["n_steps"],
             "atoms": runs[-1].atoms, "cpu_use": runs[-1].cpu_use,
             "lammps_calls": len(logs), "logs": [p.name for p in logs],
@@ -214,7 +215,43 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
             "longest_thermo_interval_s": float(gaps.max()) if gaps.size else 0.0,
             "median_thermo_interval_s": median, "paused_s": excess,
             "thermo_intervals": int(gaps.size), "disturbed_intervals": int(slow.size),
-            "disturbed_s": float(np.sum(slow - median))}
+            "disturbed_s": float(np.sum(slow - median)),
+            # the profile of the final call: what the flow costs late in the run
+            "last_call": {"steps": last.steps, "percent": last.percent,
+                          "neighbor_builds": last.neighbor_builds,
+                          "dangerous_builds": last.dangerous_builds},
+            **_cost_per_interval(texts)}
+
+
+def _cost_per_interval(texts: list[str], parts: int = 8) -> dict:
+    """LAMMPS loop seconds per 1/parts of the simulated time, over the calls of a stopped and
+    resumed run (each stretch from the call that made it first), from the thermo columns Time
+    and CPU: how the cost grows with the waves. Empty without a Time column."""
+    blocks = [parse_thermo(t)[-1] for t in texts]
+    if not all("Time" in b and len(b["Time"]) > 1 for b in blocks):
+        return {}
+    times, cost, offset = [], [], 0.0
+    for k, b in enumerate(blocks):
+        t, cpu = np.asarray(b["Time"]), np.asarray(b["CPU"])
+        stop = blocks[k + 1]["Time"][0] if k + 1 < len(blocks) else t[-1]
+        keep = t < stop
+        t_k = np.append(t[keep], stop)
+        c_k = np.append(cpu[keep], np.interp(stop, t, cpu)) - cpu[0] + offset
+        times += list(t_k[:-1] if k + 1 < len(blocks) else t_k)
+        cost += list(c_k[:-1] if k + 1 < len(blocks) else c_k)
+        offset = c_k[-1]
+    edges = np.linspace(times[0], times[-1], parts + 1)
+    at = np.interp(edges, times, cost)
+    return {"interval_s": float(edges[1] - edges[0]),
+            "cost_per_interval_s": [float(v) for v in np.diff(at)]}
+
+
+def _shown(path: Path) -> str:
+    """A path as a report names it: relative to the checkout when it is inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(repo_root()))
+    except ValueError:
+        return str(path)
 
 
 def paper_scene(scene_path: str | Path = PAPER_SCENE, dx: float | None = None) -> Scene:
@@ -789,7 +826,7 @@ def markdown(r: dict) -> str:
     if p.get("measured"):
         m = p["measured"]
         once = _once_min(m)
-        as_run = (f" ({m['wall_s'] / 60:.0f} min as run, {m['redone_steps']} steps made twice)"
+        as_run = (f" ({m['wall_s'] / 60:.0f} min as run, {m['redone_steps']:,} steps made twice)"
                   if m.get("redone_s", 0.0) > 0 else "")
         L.append(f"| time to solution, paper scene (dx {p['segment']['dx']:g} m, {p['t_end']:g} "
                  f"s, {RANKS} ranks), **measured** (`{m['run_dir']}`) | {p['segment']['dx']:g} | "
@@ -909,7 +946,7 @@ def markdown(r: dict) -> str:
           f"- timer breakdown of the segment: "
           + ", ".join(f"{k} {v:.1f} %" for k, v in seg["percent"].items()), ""]
     m = p.get("measured")
-    L += ([f"- measured: the whole run in `{m['run_dir']}` ({m['steps']} steps, {m['atoms']} "
+    L += ([f"- measured: the whole run in `{m['run_dir']}` ({m['steps']:,} steps, {m['atoms']:,} "
            f"atoms at the end"
            + (f"; added {m['recorded']} by `--record-run`" if m.get("recorded") else "")
            + (f"; the extrapolation's scene had {p['particles']}"
@@ -928,12 +965,21 @@ def markdown(r: dict) -> str:
               f"{(m['wall_s'] - m['disturbed_s']) / 60:.1f} min"
               if m.get("disturbed_s", 0.0) > 0.0 else "")
            + (f"; it ran in {m['lammps_calls']} LAMMPS calls ({', '.join(m['logs'])}: stopped "
-              f"and resumed, {m['redone_steps']} steps made twice, which took "
+              f"and resumed, {m['redone_steps']:,} steps made twice, which took "
               f"{m['redone_s'] / 60:.1f} min the first time: without them "
               f"**{_once_min(m):.1f} min**, "
               f"{_once_min(m) / p['time_to_solution_min']:.2f}x the extrapolation)"
-              if m.get("lammps_calls", 1) > 1 else "") + ".", ""] if m else
-          ["- measured: no finished whole run of this scene in runs/paper_full/ "
-           "(`seawall run inputs/scenes/seawall_paper.toml --out runs/paper_full`; "
+              if m.get("lammps_calls", 1) > 1 else "") + "."]
+          + ([f"- LAMMPS loop time per {m['interval_s']:g} s simulated, in order: "
+              + " / ".join(f"{c:.4g}" for c in m["cost_per_interval_s"]) + " s"]
+             if m.get("cost_per_interval_s") else [])
+          + ([f"- timer breakdown of the final call ({m['last_call']['steps']:,} steps): "
+              + ", ".join(f"{k} {v:.1f} %" for k, v in m["last_call"]["percent"].items())
+              + (f"; {m['last_call']['neighbor_builds']:,} neighbour builds, "
+                 f"{m['last_call']['dangerous_builds']} dangerous"
+                 if m["last_call"]["neighbor_builds"] is not None else "")]
+             if m.get("last_call") else []) + [""] if m else
+          [f"- measured: no finished whole run of this scene in {PAPER_RUN}/ "
+           f"(`seawall run {PAPER_SCENE} --out {PAPER_RUN}`; "
            f"~{p['time_to_solution_min']:.0f} min) when this report was made.", ""])
     return "\n".join(L) + "\n"
