@@ -175,6 +175,10 @@ def test_surface_is_the_highest_half_crossing_per_column():
     assert eta[0] == pytest.approx(1.5 + 0.2 / 0.6)
     assert np.isnan(eta[1])
     assert eta[2] == pytest.approx(2.5 + 0.4 / 0.9)
+    # the body's surface: the first crossing above the bed, the blob left out
+    _, body = fc.surface_from_alpha(edges, x, y, alpha, body=True)
+    assert body[0] == pytest.approx(eta[0]) and np.isnan(body[1])
+    assert body[2] == pytest.approx(0.5 + 0.5 / 0.8)
 
 
 def test_front_is_the_first_half_crossing_from_the_column():
@@ -242,7 +246,8 @@ def _synthetic(path, s, dp=0.0, deta=0.0, t_end=40.0):
     ts = np.arange(0.0, t_end + 0.5, 1.0)
     xs = np.arange(s.geometry.x0 + 0.05, geometry.x_wall(s), 0.1)
     eta = geometry.y_swl(s) + 0.1 * np.sin(ts)[:, None] + deta + 0 * xs[None, :]
-    surface = {"time": ts, "step": np.arange(ts.size), "x": xs, "eta": eta}
+    surface = {"time": ts, "step": np.arange(ts.size), "x": xs, "eta": eta,
+               "eta_body": eta}
     write_results(path, wall=wall, surface=surface, scene=s.to_dict(), attrs={"dt": 1e-4})
     return path
 

@@ -406,6 +406,40 @@ def test_free_surface_of_still_water(tmp_path):
     assert np.all(np.isnan(s["eta"][:, ~wet]))  # the bin at the wall and the dry bins
     np.testing.assert_allclose(np.diff(s["x"]), P["dx"])
     assert s["x"][-1] == pytest.approx(P["x_wall"])
+    np.testing.assert_array_equal(s["eta_body"], s["eta"])  # no spray: the same surface
+
+
+def _columns(n_bins, dx, top):
+    """Bin index and height of a lattice of n_bins columns, one particle each dx, to `top`."""
+    ys = np.arange(0.5 * dx, top, dx)
+    return np.repeat(np.arange(n_bins), ys.size), np.tile(ys, n_bins)
+
+
+def test_body_top_leaves_out_a_sheet_thrown_above_the_water():
+    """Water to y = 1 m in 10 bins; a sheet at y = 3 m over bins 2-5 and a particle just
+    within the reach (2h) above bin 7: the sheet is not the water's surface, the particle is
+    part of it (it interacts with the water below)."""
+    dx, reach = 0.05, 2.6 * 0.05
+    b, y = _columns(10, dx, 1.0)
+    top = y.max()
+    b = np.r_[b, [2, 3, 4, 5], 7]
+    y = np.r_[y, [3.0] * 4, top + 0.9 * reach]
+    body = red.body_top(b, y, 10, reach)
+    np.testing.assert_allclose(body[[0, 1, 2, 3, 4, 5, 6, 8, 9]], top)
+    assert body[7] == pytest.approx(top + 0.9 * reach)
+    assert np.all(np.isnan(red.body_top(b, y, 12, reach)[10:]))  # empty bins
+    assert np.isnan(red.body_top(np.zeros(0, int), np.zeros(0), 3, reach)).all()
+
+
+def test_body_top_looks_across_the_neighbouring_bins():
+    """A bin one particle wide can have a gap of more than 2h inside the water; its
+    neighbours bridge it. Alone (half = 0) the bin would stop at the gap."""
+    dx, reach = 0.05, 2.6 * 0.05
+    b, y = _columns(5, dx, 1.0)
+    hole = (b == 2) & (y > 0.4) & (y < 0.6)  # 0.2 m = 4 dx without a particle in bin 2
+    b, y = b[~hole], y[~hole]
+    np.testing.assert_allclose(red.body_top(b, y, 5, reach), y.max())
+    assert red.body_top(b, y, 5, reach, half=0)[2] == pytest.approx(0.375)
 
 
 def test_paddle_gap_measures_the_water_standing_off_the_paddle(tmp_path):

@@ -58,8 +58,8 @@ def _nearest(times, t):
 
 def fig6_snapshot(run_dir, path, time: float = 20.0, res=None) -> Path:
     """Particles of the full snapshot nearest `time` [s], fluid coloured by pressure [kPa],
-    with the boundary particles (bed and wall, grey), the paddle (black) and the free-surface
-    line of /surface."""
+    with the boundary particles (bed and wall, grey), the paddle (black) and the free surface
+    of the water body (/surface/eta_body)."""
     run_dir = Path(run_dir)
     r = _results(res if res is not None else run_dir / RESULTS_H5)
     snap = find_dump(run_dir, SNAP_DUMP)
@@ -90,7 +90,10 @@ def fig6_snapshot(run_dir, path, time: float = 20.0, res=None) -> Path:
                        label=label, rasterized=True)
     if r.present.get("surface", False) and r["surface/time"].size:
         k = _nearest(r["surface/time"], frame.time)
-        ax.plot(r["surface/x"], r["surface/eta"][k], "r-", lw=0.8, label="free surface")
+        # the water body's surface; spray and sheets above it show as particles (a results
+        # file before format 3 has the highest particle only)
+        body = "surface/eta_body" if "surface/eta_body" in r else "surface/eta"
+        ax.plot(r["surface/x"], r[body][k], "r-", lw=0.8, label="free surface")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

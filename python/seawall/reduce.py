@@ -1144,33 +1144,75 @@ def read_paddle(path):
             "v_measured": a[:, 3]}
 
 
-def free_surface(dump, dx: float, x_wall: float, dt: float, fluid_type: int = FLUID):
+def free_surface(dump, dx: float, x_wall: float, dt: float, fluid_type: int = FLUID,
+                 h: float | None = None):
     """Free-surface elevation from a full-snapshot dump.
 
     Bins of width dx centred on x_wall - k dx (k = 0, 1, ... back to the box's lower x bound,
-    so that the initial lattice columns sit at bin centres); in each bin and snapshot the
-    highest fluid particle's y plus dx/2 (the top of its volume); NaN in empty bins.
-    Returns dict(time [s], step, x [m] bin centres ascending, eta [m] shape [time, x]).
+    so that the initial lattice columns sit at bin centres); in each bin and snapshot:
+    eta, the highest fluid particle's y plus dx/2 (the top of its volume), spray included;
+    eta_body, the same for the water connected to the bin's lowest fluid particle (body_top).
+    NaN in empty bins. h: kernel smoothing length [m] (default 1.3 dx), the reach of body_top.
+    Returns dict(time [s], step, x [m] bin centres ascending, eta and eta_body [m] shape
+    [time, x]).
     """
     dx = _positive("dx", dx, "m")
+    h = 1.3 * dx if h is None else _positive("h", h, "m")
     reader = dump if isinstance(dump, LammpsDump) else LammpsDump(dump, dt=dt)
     reader.set_columns(("type", "x", "y"))
     if reader.n_frames == 0:
         return {"time": np.zeros(0), "step": np.zeros(0, np.int64), "x": np.zeros(0),
-                "eta": np.zeros((0, 0)), "warnings": list(reader.warnings)}
+                "eta": np.zeros((0, 0)), "eta_body": np.zeros((0, 0)),
+                "warnings": list(reader.warnings)}
     nbins = int(math.floor((x_wall - reader.box_lo[:, 0].min()) / dx + 0.5)) + 1
     centres = x_wall - dx * np.arange(nbins)[::-1]
     eta = np.full((reader.n_frames, nbins), -np.inf)
+    body = np.full((reader.n_frames, nbins), np.nan)
     for fr in reader:
         fluid = fr["type"] == fluid_type
         x, y = fr["x"][fluid], fr["y"][fluid]
         b = np.floor((x - (x_wall - (nbins - 0.5) * dx)) / dx).astype(np.int64)
         ok = (b >= 0) & (b < nbins)
         np.maximum.at(eta[fr.frame], b[ok], y[ok])
+        body[fr.frame] = body_top(b[ok], y[ok], nbins, reach=2.0 * h)
     eta = np.where(np.isfinite(eta), eta + 0.5 * dx, np.nan)
     out = {"time": reader.times.astype(float), "step": reader.steps.copy(), "x": centres,
-           "eta": eta, "warnings": list(reader.warnings)}
+           "eta": eta, "eta_body": body + 0.5 * dx, "warnings": list(reader.warnings)}
     reader.close()
+    return out
+
+
+def body_top(b: np.ndarray, y: np.ndarray, nbins: int, reach: float, half: int = 1) -> np.ndarray:
+    """Per bin, the highest y of the water body: the particles of the bin reached from its
+    lowest one by vertical steps of at most `reach` [m] (the kernel support 2h: particles
+    farther apart do not interact), so that spray and sheets thrown above the water are left
+    out. The steps are looked for among the particles of the bin and its `half` neighbours
+    on either side: a bin one particle wide has gaps of 2h inside the water. NaN for empty bins.
+
+    b: bin index of each particle (0 <= b < nbins); y: its height [m]."""
+    b, y = np.asarray(b, np.int64), np.asarray(y, float)
+    out = np.full(nbins, np.nan)
+    if b.size == 0:
+        return out
+    # the window of bin k: the particles of bins k - half .. k + half
+    wb = np.concatenate([b + k for k in range(-half, half + 1)])
+    wy = np.tile(y, 2 * half + 1)
+    keep = (wb >= 0) & (wb < nbins)
+    wb, wy = wb[keep], wy[keep]
+    order = np.lexsort((wy, wb))
+    wb, wy = wb[order], wy[order]
+    first = np.r_[True, wb[1:] != wb[:-1]]
+    gap = np.r_[False, (np.diff(wy) > reach) & ~first[1:]]
+    # connected to the window's lowest particle: no gap between it and the particle
+    piece = np.cumsum(gap)
+    connected = piece == piece[np.flatnonzero(first)][np.cumsum(first) - 1]
+    limit = np.full(nbins, -np.inf)
+    np.maximum.at(limit, wb[connected], wy[connected])
+    # the bin's own highest particle under the top of its window's body
+    mine = y <= limit[b]
+    top = np.full(nbins, -np.inf)
+    np.maximum.at(top, b[mine], y[mine])
+    out[np.isfinite(top)] = top[np.isfinite(top)]
     return out
 
 
@@ -1319,7 +1361,8 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
     snap_corrupt = None
     if snap_path is not None:
         surface, snap_corrupt = _good_frames(
-            snap_path, d["dt"], lambda reader: free_surface(reader, d["dx"], d["x_wall"], d["dt"]))
+            snap_path, d["dt"], lambda reader: free_surface(reader, d["dx"], d["x_wall"], d["dt"],
+                                        h=d.get("h")))
         warnings += surface.pop("warnings")
 
     gap = None

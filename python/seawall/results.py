@@ -27,7 +27,7 @@ import h5py
 import numpy as np
 
 FORMAT = "seawall-results"
-FORMAT_VERSION = 2  # 2: /paddle_gap
+FORMAT_VERSION = 3  # 2: /paddle_gap; 3: /surface/eta_body
 
 # path -> (units, description, ndim); "1" = dimensionless / count / flag.
 LAYOUT = {
@@ -66,8 +66,13 @@ LAYOUT = {
     "surface/time": ("s", "time of the full snapshots", 1),
     "surface/step": ("1", "LAMMPS time step of the full snapshots", 1),
     "surface/x": ("m", "centres of the dx-wide bins x_wall - k dx", 1),
-    "surface/eta": ("m", "free-surface height y: highest fluid particle in the bin + dx/2; "
-                    "NaN in empty bins; shape [time, x]", 2),
+    "surface/eta": ("m", "free-surface height y: highest fluid particle in the bin + dx/2, "
+                    "spray included; NaN in empty bins; shape [time, x]", 2),
+    "surface/eta_body": ("m", "surface of the water body: highest fluid particle + dx/2 "
+                         "reached from the bin's lowest by vertical steps of at most 2h "
+                         "(seawall.reduce.body_top), spray and sheets thrown above it left "
+                         "out; VOF: the first alpha = 0.5 crossing above the bed; NaN in "
+                         "empty bins; shape [time, x]", 2),
     "paddle_gap/time": ("s", "time of the full snapshots", 1),
     "paddle_gap/step": ("1", "LAMMPS time step of the full snapshots", 1),
     "paddle_gap/y": ("m", "centres of the height bands (4 dx high, from y = 0 to the "
@@ -143,7 +148,7 @@ def write_results(path, *, wall, paddle=None, surface=None, gauges=None, paddle_
 
     wall : mapping with every ``wall/*`` name of LAYOUT (e.g. ``WallPressure.results``).
     paddle : mapping with time, step, x_commanded, x_measured, v_measured, or None.
-    surface : mapping with time, step, x, eta, or None.
+    surface : mapping with time, step, x, eta, eta_body, or None.
     gauges : mapping with time, step, x, eta (wave gauges), or None.
     paddle_gap : mapping with time, step, y, x_paddle, gap (seawall.reduce.paddle_gap), or None.
     scene : the resolved scene dict (run.json "scene"); run_versions: run.json "versions".
@@ -305,9 +310,10 @@ def check_layout(path) -> list[str]:
                     problems.append(f"/paddle_gap/{name} shape mismatch with /paddle_gap/time")
             for g in ("surface", "gauges"):  # both: time, step, x and eta [time, x]
                 nt, nx = f[f"{g}/time"].shape[0], f[f"{g}/x"].shape[0]
-                if f[f"{g}/eta"].shape != (nt, nx):
-                    problems.append(f"/{g}/eta shape {f[f'{g}/eta'].shape}, "
-                                    f"expected {(nt, nx)}")
+                for name in ("eta", "eta_body") if g == "surface" else ("eta",):
+                    if f[f"{g}/{name}"].shape != (nt, nx):
+                        problems.append(f"/{g}/{name} shape {f[f'{g}/{name}'].shape}, "
+                                        f"expected {(nt, nx)}")
                 if f[f"{g}/step"].shape != (nt,):
                     problems.append(f"/{g}/step shape mismatch with /{g}/time")
     return problems

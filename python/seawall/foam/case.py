@@ -611,11 +611,14 @@ def time_dirs(case: Path) -> list[tuple[float, Path]]:
     return sorted(out)
 
 
-def surface_from_alpha(edges: np.ndarray, x: np.ndarray, y: np.ndarray, alpha: np.ndarray):
+def surface_from_alpha(edges: np.ndarray, x: np.ndarray, y: np.ndarray, alpha: np.ndarray,
+                       body: bool = False):
     """Free surface from cell-centre alpha: per cell column (edges: the column boundaries in
     x, ascending) the highest alpha = 0.5 crossing, linearly interpolated between the centres
     below and above it; a column whose top cell is >= 0.5 reads its centre; NaN where no cell
-    reaches 0.5.  Returns (column centres, eta)."""
+    reaches 0.5. body: the first crossing above the column's lowest wet cell instead (the
+    surface of the water body, blobs and sheets thrown above it left out: /surface/eta_body).
+    Returns (column centres, eta)."""
     col = np.clip(np.searchsorted(edges, x) - 1, 0, len(edges) - 2)
     eta = np.full(len(edges) - 1, np.nan)
     for k in range(len(edges) - 1):
@@ -625,7 +628,9 @@ def surface_from_alpha(edges: np.ndarray, x: np.ndarray, y: np.ndarray, alpha: n
         wet = np.flatnonzero(a >= 0.5)
         if wet.size == 0:
             continue
-        j = wet[-1]
+        # body: the end of the run of wet cells that starts at the lowest one
+        j = wet[np.flatnonzero(np.diff(wet) > 1)[0]] if body and np.any(np.diff(wet) > 1) \
+            else wet[-1]
         if j == a.size - 1:
             eta[k] = yy[j]
         else:
@@ -708,14 +713,15 @@ def reduce_case(case: Path, scene: Scene, output: Path | None = None) -> Path:
     edges = column_edges(plan_mesh(scene, meta_cell(case, scene)))
     dirs = [(tt, p_) for tt, p_ in time_dirs(case) if (p_ / "alpha.water").is_file()]
     if dirs:
-        etas, st = [], []
+        etas, bodies, st = [], [], []
         for tt, p_ in dirs:
-            cols, eta = surface_from_alpha(edges, cy[:, 0], cy[:, 1],
-                                           read_internal_field(p_ / "alpha.water"))
+            alpha = read_internal_field(p_ / "alpha.water")
+            cols, eta = surface_from_alpha(edges, cy[:, 0], cy[:, 1], alpha)
             etas.append(eta)
+            bodies.append(surface_from_alpha(edges, cy[:, 0], cy[:, 1], alpha, body=True)[1])
             st.append(int(np.searchsorted(t, tt - 1e-9)))
         surface = {"time": np.array([tt for tt, _ in dirs]), "step": np.array(st, np.int64),
-                   "x": cols, "eta": np.vstack(etas)}
+                   "x": cols, "eta": np.vstack(etas), "eta_body": np.vstack(bodies)}
     meta = json.loads((case / FOAM_JSON).read_text()) if (case / FOAM_JSON).is_file() else {}
     attrs = {"solver": "interFoam", "estimator": "p on the seawall patch (patchProbes); "
              "pressure_shepard = pressure_alpha = p where alpha.water >= 0.5; kernel_sum = "
