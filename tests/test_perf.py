@@ -136,6 +136,9 @@ def test_current_reader_reduces_exactly_as_the_baseline(tmp_path):
                 "wall/n_neighbours", "wall/valid", "wall/time", "wall/force_shepard",
                 "surface/eta"):
         np.testing.assert_array_equal(a[key], b[key])
+    # the baseline predates /surface/eta_body: written as NaN, the shape of eta
+    assert a["surface/eta_body"].shape == b["surface/eta"].shape
+    assert np.isnan(a["surface/eta_body"]).all() and np.isfinite(b["surface/eta_body"]).any()
 
 
 @pytest.mark.parametrize("mode", ["raise", "stop"])

@@ -448,6 +448,16 @@ def baseline_reducer(revision: str = REDUCER_BASELINE):
     module = importlib.util.module_from_spec(spec)
     module.__package__ = "seawall"
     exec(compile(src, f"<reduce.py at {revision}>", "exec"), module.__dict__)  # noqa: S102
+    # its reduce_run writes with today's seawall.results: the /surface fields added since
+    # (eta_body, format 3) it does not compute are written as NaN
+    old_surface = module.free_surface
+
+    def free_surface(*args, **kwargs):
+        out = old_surface(*args, **kwargs)
+        out.setdefault("eta_body", np.full_like(out["eta"], np.nan))
+        return out
+
+    module.free_surface = free_surface
     sys.modules[name] = module
     return module
 
