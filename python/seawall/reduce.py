@@ -1151,7 +1151,7 @@ def free_surface(dump, dx: float, x_wall: float, dt: float, fluid_type: int = FL
     Bins of width dx centred on x_wall - k dx (k = 0, 1, ... back to the box's lower x bound,
     so that the initial lattice columns sit at bin centres); in each bin and snapshot:
     eta, the highest fluid particle's y plus dx/2 (the top of its volume), spray included;
-    eta_body, the same for the water connected to the bin's lowest fluid particle (body_top).
+    eta_body, the same for the water body only, spray and sheets above it left out (body_top).
     NaN in empty bins. h: kernel smoothing length [m] (default 1.3 dx), the reach of body_top.
     Returns dict(time [s], step, x [m] bin centres ascending, eta and eta_body [m] shape
     [time, x]).
@@ -1183,17 +1183,17 @@ def free_surface(dump, dx: float, x_wall: float, dt: float, fluid_type: int = FL
 
 
 def body_top(b: np.ndarray, y: np.ndarray, nbins: int, reach: float, half: int = 1) -> np.ndarray:
-    """Per bin, the highest y of the water body: the particles of the bin reached from its
-    lowest one by vertical steps of at most `reach` [m] (the kernel support 2h: particles
-    farther apart do not interact), so that spray and sheets thrown above the water are left
-    out. The steps are looked for among the particles of the bin and its `half` neighbours
-    on either side: a bin one particle wide has gaps of 2h inside the water. NaN for empty bins.
+    """Per bin, the highest y of the water body: the bin's highest particle below the top of
+    what is reached from the lowest particle of its window (the bin and its `half` neighbours
+    on either side: a bin one particle wide has gaps of 2h inside the water) by vertical
+    steps of at most `reach` [m] (the kernel support 2h: particles farther apart do not
+    interact), so that spray and sheets thrown above the water are left out. NaN for empty
+    bins, and for bins whose particles all lie above their window's body.
 
     b: bin index of each particle (0 <= b < nbins); y: its height [m]."""
     b, y = np.asarray(b, np.int64), np.asarray(y, float)
-    out = np.full(nbins, np.nan)
     if b.size == 0:
-        return out
+        return np.full(nbins, np.nan)
     # the window of bin k: the particles of bins k - half .. k + half
     wb = np.concatenate([b + k for k in range(-half, half + 1)])
     wy = np.tile(y, 2 * half + 1)
@@ -1212,8 +1212,7 @@ def body_top(b: np.ndarray, y: np.ndarray, nbins: int, reach: float, half: int =
     mine = y <= limit[b]
     top = np.full(nbins, -np.inf)
     np.maximum.at(top, b[mine], y[mine])
-    out[np.isfinite(top)] = top[np.isfinite(top)]
-    return out
+    return np.where(np.isfinite(top), top, np.nan)
 
 
 PADDLE_GAP_BAND_DX = 4  # height of paddle_gap's bands / dx [-]

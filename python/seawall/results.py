@@ -69,9 +69,9 @@ LAYOUT = {
     "surface/eta": ("m", "free-surface height y: highest fluid particle in the bin + dx/2, "
                     "spray included; NaN in empty bins; shape [time, x]", 2),
     "surface/eta_body": ("m", "surface of the water body: highest fluid particle + dx/2 "
-                         "reached from the bin's lowest by vertical steps of at most 2h "
-                         "(seawall.reduce.body_top), spray and sheets thrown above it left "
-                         "out; VOF: the first alpha = 0.5 crossing above the bed; NaN in "
+                         "reached from the lowest of the bin and its neighbours by vertical "
+                         "steps of at most 2h (seawall.reduce.body_top), spray and sheets "
+                         "thrown above it left out; VOF: the first alpha = 0.5 crossing above the bed; NaN in "
                          "empty bins; shape [time, x]", 2),
     "paddle_gap/time": ("s", "time of the full snapshots", 1),
     "paddle_gap/step": ("1", "LAMMPS time step of the full snapshots", 1),
