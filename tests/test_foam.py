@@ -170,13 +170,12 @@ def test_surface_is_the_highest_half_crossing_per_column():
     alpha = np.array([1, 0.7, 0.1, 0.0,      # crossing 1.5 + 0.2 / 0.6
                       0, 0, 0, 0,            # dry column
                       1, 0.2, 0.9, 0.0])     # a detached blob above: its crossing counts
-    cols, eta = fc.surface_from_alpha(edges, x, y, alpha)
+    cols, eta, body = fc.surface_from_alpha(edges, x, y, alpha)
     np.testing.assert_allclose(cols, [0.5, 1.5, 2.5])
     assert eta[0] == pytest.approx(1.5 + 0.2 / 0.6)
     assert np.isnan(eta[1])
     assert eta[2] == pytest.approx(2.5 + 0.4 / 0.9)
     # the body's surface: the first crossing above the bed, the blob left out
-    _, body = fc.surface_from_alpha(edges, x, y, alpha, body=True)
     assert body[0] == pytest.approx(eta[0]) and np.isnan(body[1])
     assert body[2] == pytest.approx(0.5 + 0.5 / 0.8)
 

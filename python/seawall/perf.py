@@ -146,7 +146,10 @@ def last_timing(log: Path) -> Timing:
 
 def rate_profile(text: str) -> tuple[list[float], list[float]]:
     """(step, elapsed loop seconds) at every thermo line of the last run (thermo column CPU)."""
-    block = parse_thermo(text)[-1]
+    return _rate_profile(parse_thermo(text)[-1])
+
+
+def _rate_profile(block: dict) -> tuple[list[float], list[float]]:
     if "CPU" not in block:
         raise ValueError("thermo output has no CPU column")
     return block["Step"], block["CPU"]
@@ -185,7 +188,8 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
     texts = [p.read_text() for p in logs]
     wall = re.search(r"^Total wall time: (\d+):(\d\d):(\d\d)\s*$", texts[-1], re.M)
     runs = parse_timing(texts[-1]) if wall else []
-    profiles = [rate_profile(t) for t in texts] if runs else []
+    blocks = [parse_thermo(t)[-1] for t in texts] if runs else []  # each call's last run
+    profiles = [_rate_profile(b) for b in blocks]
     # whole: the calls chain from step 0 to the scene's last step, the final one finished
     if not runs or not all(len(s) > 1 for s, _ in profiles) or profiles[0][0][0] != 0 \
             or profiles[-1][0][-1] != d["n_steps"] \
@@ -220,14 +224,14 @@ def measured_run(run_dir: Path | str, scene: Scene) -> dict | None:
             "last_call": {"steps": last.steps, "percent": last.percent,
                           "neighbor_builds": last.neighbor_builds,
                           "dangerous_builds": last.dangerous_builds},
-            **_cost_per_interval(texts)}
+            **_cost_per_interval(blocks)}
 
 
-def _cost_per_interval(texts: list[str], parts: int = 8) -> dict:
+def _cost_per_interval(blocks: list[dict], parts: int = 8) -> dict:
     """LAMMPS loop seconds per 1/parts of the simulated time, over the calls of a stopped and
     resumed run (each stretch from the call that made it first), from the thermo columns Time
-    and CPU: how the cost grows with the waves. Empty without a Time column."""
-    blocks = [parse_thermo(t)[-1] for t in texts]
+    and CPU (blocks: the last thermo block of each call's log, in order): how the cost grows
+    with the waves. Empty without a Time column."""
     if not all("Time" in b and len(b["Time"]) > 1 for b in blocks):
         return {}
     times, cost, offset = [], [], 0.0

@@ -611,16 +611,16 @@ def time_dirs(case: Path) -> list[tuple[float, Path]]:
     return sorted(out)
 
 
-def surface_from_alpha(edges: np.ndarray, x: np.ndarray, y: np.ndarray, alpha: np.ndarray,
-                       body: bool = False):
+def surface_from_alpha(edges: np.ndarray, x: np.ndarray, y: np.ndarray, alpha: np.ndarray):
     """Free surface from cell-centre alpha: per cell column (edges: the column boundaries in
-    x, ascending) the highest alpha = 0.5 crossing, linearly interpolated between the centres
-    below and above it; a column whose top cell is >= 0.5 reads its centre; NaN where no cell
-    reaches 0.5. body: the first crossing above the column's lowest wet cell instead (the
-    surface of the water body, blobs and sheets thrown above it left out: /surface/eta_body).
-    Returns (column centres, eta)."""
+    x, ascending) the highest alpha = 0.5 crossing (eta), linearly interpolated between the
+    centres below and above it; a column whose top cell is >= 0.5 reads its centre; NaN where
+    no cell reaches 0.5. eta_body: the first crossing above the column's lowest wet cell (the
+    surface of the water body, blobs and sheets thrown above it left out).
+    Returns (column centres, eta, eta_body)."""
     col = np.clip(np.searchsorted(edges, x) - 1, 0, len(edges) - 2)
     eta = np.full(len(edges) - 1, np.nan)
+    body = np.full(len(edges) - 1, np.nan)
     for k in range(len(edges) - 1):
         sel = np.flatnonzero(col == k)
         order = sel[np.argsort(y[sel])]
@@ -628,14 +628,12 @@ def surface_from_alpha(edges: np.ndarray, x: np.ndarray, y: np.ndarray, alpha: n
         wet = np.flatnonzero(a >= 0.5)
         if wet.size == 0:
             continue
-        # body: the end of the run of wet cells that starts at the lowest one
-        j = wet[np.flatnonzero(np.diff(wet) > 1)[0]] if body and np.any(np.diff(wet) > 1) \
-            else wet[-1]
-        if j == a.size - 1:
-            eta[k] = yy[j]
-        else:
-            eta[k] = yy[j] + (a[j] - 0.5) / (a[j] - a[j + 1]) * (yy[j + 1] - yy[j])
-    return 0.5 * (edges[1:] + edges[:-1]), eta
+        # the body ends with the run of wet cells that starts at the lowest one
+        breaks = np.flatnonzero(np.diff(wet) > 1)
+        for out, j in ((eta, wet[-1]), (body, wet[breaks[0]] if breaks.size else wet[-1])):
+            out[k] = yy[j] if j == a.size - 1 else \
+                yy[j] + (a[j] - 0.5) / (a[j] - a[j + 1]) * (yy[j + 1] - yy[j])
+    return 0.5 * (edges[1:] + edges[:-1]), eta, body
 
 
 def front_from_alpha(x: np.ndarray, alpha: np.ndarray) -> np.ndarray:
@@ -715,10 +713,10 @@ def reduce_case(case: Path, scene: Scene, output: Path | None = None) -> Path:
     if dirs:
         etas, bodies, st = [], [], []
         for tt, p_ in dirs:
-            alpha = read_internal_field(p_ / "alpha.water")
-            cols, eta = surface_from_alpha(edges, cy[:, 0], cy[:, 1], alpha)
+            cols, eta, body = surface_from_alpha(edges, cy[:, 0], cy[:, 1],
+                                                 read_internal_field(p_ / "alpha.water"))
             etas.append(eta)
-            bodies.append(surface_from_alpha(edges, cy[:, 0], cy[:, 1], alpha, body=True)[1])
+            bodies.append(body)
             st.append(int(np.searchsorted(t, tt - 1e-9)))
         surface = {"time": np.array([tt for tt, _ in dirs]), "step": np.array(st, np.int64),
                    "x": cols, "eta": np.vstack(etas), "eta_body": np.vstack(bodies)}
