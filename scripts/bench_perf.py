@@ -13,7 +13,7 @@ from __future__ import annotations
 import sys
 
 from seawall.cli import main
-from seawall.runtime import repo_root
+from seawall.run.runtime import repo_root
 
 if __name__ == "__main__":
     raise SystemExit(main(["bench", "perf", "--out", str(repo_root() / "runs" / "perf"),

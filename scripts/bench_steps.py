@@ -16,12 +16,12 @@ import argparse
 import tempfile
 from pathlib import Path
 
-from seawall import geometry
-from seawall.lammps import run_lammps
-from seawall.perf import parse_timing
-from seawall.pipeline import wave_input
-from seawall.provenance import versions
-from seawall.scene import derived, lammps_vars, load_scene
+from seawall.run.lammps import run_lammps
+from seawall.run.pipeline import wave_input
+from seawall.run.provenance import versions
+from seawall.run.wave_vars import lammps_vars
+from seawall.scene import derived, geometry, load_scene
+from seawall.studies.perf import parse_timing
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -4,7 +4,7 @@
     .venv/bin/python scripts/bench_tradeoff.py [--size quick|full] [--out runs/tradeoff]
                                                [--results results] [--workers 2] [--reuse]
 
-Runs every sweep point of seawall.tradeoff (1 rank each, `--workers` at once; the full size
+Runs every sweep point of seawall.studies.tradeoff (1 rank each, `--workers` at once; the full size
 takes about 30 min on 2 idle cores) and writes tradeoff.csv, tradeoff.md and tradeoff.png into
 --results (default: results/ for the full size, the --out directory for the quick one).
 """
@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from seawall.tradeoff import tradeoff
+from seawall.studies.tradeoff import tradeoff
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -2,7 +2,7 @@
 """Why the flume's waves shrink: the validation flume (inputs/scenes/flume_biesel.toml) at one
 resolution with the wall treatment and the Mach number varied, each run reduced to the wave
 heights at 1, 2, 3 wavelengths and the decay per wavelength fitted over them
-(seawall.validation's flume metrics). Monaghan's artificial viscosity acts like a shear
+(seawall.studies.validation's flume metrics). Monaghan's artificial viscosity acts like a shear
 viscosity alpha c0 h / 8, so halving c0 (Mach 0.1 -> 0.2) halves it; a decay that does not
 follow comes from elsewhere.
 
@@ -17,8 +17,8 @@ import argparse
 import time
 from pathlib import Path
 
-from seawall import validation
-from seawall.runtime import repo_root
+from seawall.run.runtime import repo_root
+from seawall.studies import validation
 
 VARIANTS = (  # (walls.treatment, fluid.mach)
     ("lj", 0.1), ("lj", 0.2), ("lj+adami", 0.1), ("lj+adami", 0.2))

@@ -19,11 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-from seawall.pipeline import run_scene
-from seawall.provenance import versions
-from seawall.reduce import WALL_DUMP, reduce_run
-from seawall.results import read_results
-from seawall.validation import case_scene
+from seawall.io.results import read_results
+from seawall.reduce.reduction import reduce_run
+from seawall.run.pipeline import run_scene
+from seawall.run.provenance import versions
+from seawall.run.rundir import WALL_DUMP
+from seawall.studies.validation import case_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "tests" / "data" / "dambreak_p1"

@@ -11,11 +11,11 @@ import json
 import tempfile
 from pathlib import Path
 
-from seawall import regression
-from seawall.pipeline import run_scene
-from seawall.provenance import versions
-from seawall.reduce import reduce_run
+from seawall.reduce.reduction import reduce_run
+from seawall.run.pipeline import run_scene
+from seawall.run.provenance import versions
 from seawall.scene import load_scene
+from seawall.studies import regression
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "tests" / "data" / "seawall_small_reference.json"

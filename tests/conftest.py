@@ -8,8 +8,7 @@ from pathlib import Path
 import pytest
 
 from seawall.scene import Scene, load_scene, scene_from_dict
-
-SCENES = Path(__file__).resolve().parents[1] / "inputs" / "scenes"
+from testkit import SCENES
 
 
 @pytest.fixture(scope="session")

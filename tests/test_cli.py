@@ -6,8 +6,9 @@ import json
 from pathlib import Path
 
 from seawall.cli import build_parser, main
+from testkit import SCENES
 
-PAPER = str(Path(__file__).parents[1] / "inputs" / "scenes" / "seawall_paper.toml")
+PAPER = str(SCENES / "seawall_paper.toml")
 
 
 def test_bad_override_is_refused_before_lammps(tmp_path, capsys):
@@ -44,7 +45,7 @@ def test_missing_run_dir_is_a_clear_error(tmp_path, capsys):
 
 
 def test_validate_offers_every_validation_case():
-    from seawall.validation import CASES
+    from seawall.studies.validation import CASES
 
     (val,) = [a for a in build_parser()._subparsers._group_actions[0].choices["validate"]._actions
               if a.dest == "case"]

@@ -6,17 +6,15 @@ import argparse
 import sys
 from pathlib import Path
 
-from seawall.foam.case import FoamError, FoamMissing
-from seawall.lammps import LammpsError
-from seawall.presets import PRESETS
-from seawall.resume import ResumeError
+from seawall.errors import MissingFile, SeawallError
 from seawall.scene import SceneError, load_scene
+from seawall.scene.presets import PRESETS
 
 
 def _scene_with_overrides(args) -> "object":
     scene = load_scene(args.scene)
     if getattr(args, "preset", None):  # first, so that an explicit --dx still wins
-        from seawall.presets import apply_preset
+        from seawall.scene.presets import apply_preset
 
         scene = apply_preset(scene, args.preset)
     changes = {}
@@ -30,7 +28,7 @@ def _scene_with_overrides(args) -> "object":
 
 
 def cmd_run(args) -> int:
-    from seawall.pipeline import Progress, run_scene
+    from seawall.run.pipeline import Progress, run_scene
 
     if args.resume:
         return _resume(args)
@@ -46,11 +44,9 @@ def cmd_run(args) -> int:
 
 
 def _after_run(args, run_dir: Path) -> int:
-    """--reduce / --plot after a (resumed) run; a damaged dump's exit code is passed on."""
+    """--reduce / --plot after a (resumed) run."""
     if args.reduce or args.plot:
-        rc = cmd_reduce(argparse.Namespace(run_dir=run_dir))
-        if rc:
-            return rc
+        cmd_reduce(argparse.Namespace(run_dir=run_dir))
     if args.plot:
         cmd_plot(argparse.Namespace(run_dir=run_dir))
     return 0
@@ -59,7 +55,7 @@ def _after_run(args, run_dir: Path) -> int:
 def _resume(args) -> int:
     import json
 
-    from seawall.pipeline import Progress, resume_run
+    from seawall.run.pipeline import Progress, resume_run
 
     clash = [flag for flag, v in (("SCENE", args.scene), ("--dx", args.dx), ("--t-end", args.t_end),
                                   ("--out", args.out), ("--preset", args.preset)) if v is not None]
@@ -81,7 +77,7 @@ def _resume(args) -> int:
 
 
 def cmd_prepare(args) -> int:
-    from seawall.pipeline import write_run_json
+    from seawall.run.pipeline import write_run_json
 
     scene = _scene_with_overrides(args)
     run_dir = Path(args.out) if args.out else Path("runs") / scene.name
@@ -91,7 +87,7 @@ def cmd_prepare(args) -> int:
 
 
 def cmd_vars(args) -> int:
-    from seawall.scene import lammps_vars
+    from seawall.run.wave_vars import lammps_vars
 
     scene = _scene_with_overrides(args)
     print(" ".join(f"-var {k} {v}" for k, v in lammps_vars(scene).items()))
@@ -99,7 +95,7 @@ def cmd_vars(args) -> int:
 
 
 def cmd_validate(args) -> int:
-    from seawall.validation import validate
+    from seawall.studies.validation import validate
 
     if args.case:
         report, reports = validate(args.size, args.out, tuple(args.case))
@@ -115,7 +111,7 @@ def cmd_validate(args) -> int:
 
 def cmd_bench(args) -> int:
     if args.what == "envelope":
-        from seawall.envelope import envelope
+        from seawall.studies.envelope import envelope
 
         csv_path, png, cells = envelope(args.out or "runs/envelope", workers=args.workers)
         for c in cells:
@@ -124,7 +120,7 @@ def cmd_bench(args) -> int:
                   f"  {c.detail}")
         print(f"csv: {csv_path}\nmap: {png}")
     elif args.what == "perf":
-        from seawall.perf import SIZES, perf, record_measured
+        from seawall.studies.perf import SIZES, perf, record_measured
 
         if args.record_run:
             try:
@@ -140,7 +136,7 @@ def cmd_bench(args) -> int:
                 if v is not None})
         print(f"report: {Path(args.results or args.out or 'runs/perf') / 'perf.md'}")
     elif args.what == "tradeoff":
-        from seawall.tradeoff import tradeoff
+        from seawall.studies.tradeoff import tradeoff
 
         out = args.out or "runs/tradeoff"
         results = args.results or ("results" if args.size == "full" else out)
@@ -157,7 +153,7 @@ def cmd_foam(args) -> int:
     from seawall.foam import run_foam
 
     if args.report:
-        from seawall.foam.report import write_report
+        from seawall.studies.vof import write_report
 
         if args.scene:
             print("seawall foam --report: no SCENE (the report runs its own scenes)",
@@ -189,19 +185,15 @@ def cmd_foam(args) -> int:
 
 
 def cmd_reduce(args) -> int:
-    from seawall.reduce import DumpCorruptError, reduce_run
+    from seawall.reduce.reduction import reduce_run
 
-    try:
-        path = reduce_run(Path(args.run_dir))
-    except DumpCorruptError as err:  # the frames before the damage may be saved
-        print(f"seawall: {err}", file=sys.stderr)
-        return 6
+    path = reduce_run(Path(args.run_dir))  # a damaged dump: exit 6, the frames before it saved
     print(f"wall pressures: {path}")
     return 0
 
 
 def cmd_plot(args) -> int:
-    from seawall.plots import plot_run
+    from seawall.reduce.figures import plot_run
 
     for png in plot_run(Path(args.run_dir)):
         print(f"figure: {png}")
@@ -221,7 +213,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--dx", type=float, help="particle spacing [m] (overrides resolution.dx)")
     run.add_argument("--t-end", type=float, help="simulated time [s] (overrides time.t_end)")
     run.add_argument("--preset", choices=tuple(PRESETS),
-                     help="resolution and scheme from the trade study (seawall.presets; "
+                     help="resolution and scheme from the trade study (seawall.scene.presets; "
                      "results/tradeoff.md): dx = geometry.ds / (H/dx), h/dx, kernel, CFL, Mach")
     run.add_argument("--out", help="run directory (default runs/<scene name>)")
     run.add_argument("--reduce", action="store_true", help="reduce the dumps after the run")
@@ -302,17 +294,15 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    # exit codes (README): 2 invalid scene, 3 LAMMPS failure or guard stop (or an OpenFOAM
-    # failure), 4 missing file, 5 nothing to resume (6, a damaged dump, comes from cmd_reduce),
-    # 7 OpenFOAM not installed
-    failures = ((SceneError, 2, "invalid scene:\n"), (LammpsError, 3, ""), (FoamError, 3, ""),
-                (FileNotFoundError, 4, ""), (ResumeError, 5, ""), (FoamMissing, 7, ""))
     try:
         return args.func(args)
-    except tuple(kind for kind, _, _ in failures) as err:
-        code, prefix = next((c, p) for kind, c, p in failures if isinstance(err, kind))
+    except SeawallError as err:  # every code in seawall.errors.EXIT_CODES
+        prefix = "invalid scene:\n" if isinstance(err, SceneError) else ""
         print(f"seawall: {prefix}{err}", file=sys.stderr)
-        return code
+        return err.exit_code
+    except FileNotFoundError as err:
+        print(f"seawall: {err}", file=sys.stderr)
+        return MissingFile.exit_code
 
 
 if __name__ == "__main__":

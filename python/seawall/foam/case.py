@@ -15,7 +15,7 @@ The case is built from the Scene object (``build_case``):
 - patches: ``paddle`` (x = x0), ``seawall`` (x = x_wall), ``bed`` (slip: the SPH walls are a
   repulsive force without friction), ``atmosphere`` (the top: total pressure 0, in/outflow).
 - the paddle as the paper modelled it in Flow-3D: an inflow boundary at x0 whose velocity is
-  the exact derivative of eq. (6), ``seawall.paddle.paddle_velocity``, as the piston's
+  the exact derivative of eq. (6), ``seawall.model.paddle.paddle_velocity``, as the piston's
   volume flux u(t) h (h the still-water depth at x0) through the wet part of the boundary
   (variableHeightFlowRateInletVelocity + variableHeightFlowRate for alpha, a table with
   linear interpolation, 200 points per period).  A uniform u over the whole boundary with a
@@ -29,11 +29,11 @@ The case is built from the Scene object (``build_case``):
   alpha in the bottom cell row (the surge front).
 
 ``reduce_case`` turns the case into results.h5 in the layout of an SPH run
-(seawall.results): /wall (p where alpha >= 0.5 at the probe, NaN where dry; both
+(seawall.io.results): /wall (p where alpha >= 0.5 at the probe, NaN where dry; both
 estimator columns hold the same p; kernel_sum holds alpha.water there), /surface (per cell
 column the highest alpha = 0.5 crossing, linearly interpolated between cell centres) and
 /paddle (commanded eq. 6; "measured" = x0 + the integral of the patch's volume flux / h,
-what the solver applied), so seawall.plots draws it like an SPH run.
+what the solver applied), so seawall.reduce.figures draws it like an SPH run.
 
 Pressures: interFoam's p with hRef = y_swl is the gauge pressure against the air at the
 still-water level (p_rgh = 0 at the top; the air column between, rho_air g (y_top - y_swl),
@@ -54,10 +54,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import geometry
-from ..paddle import paddle_position, paddle_velocity
-from ..runtime import repo_root
-from ..scene import Scene, derived
+from seawall.errors import RunFailed, ToolMissing
+from seawall.model.paddle import paddle_position, paddle_velocity
+from seawall.run.runtime import repo_root
+from seawall.scene import Scene, derived, geometry
 
 FOAM_BASHRC_DEFAULT = "/usr/share/openfoam/etc/bashrc"
 INSTALL_HINT = ("OpenFOAM v1912 (interFoam) is an optional dependency of `seawall foam`: on "
@@ -74,11 +74,11 @@ FOAM_JSON = "foam.json"
 RESULTS_H5 = "results.h5"
 
 
-class FoamMissing(RuntimeError):
+class FoamMissing(ToolMissing):
     """OpenFOAM is not installed (or not found); the message says how to install it."""
 
 
-class FoamError(RuntimeError):
+class FoamError(RunFailed):
     """An OpenFOAM utility or the solver failed; the message carries the log's tail."""
 
 
@@ -273,7 +273,7 @@ def _header(obj: str, cls: str = "dictionary", location: str | None = None) -> s
 
 def paddle_table(scene: Scene, t_end: float | None = None) -> np.ndarray:
     """(t [s], u [m/s]) rows of the inflow velocity at x0: the exact derivative of eq. (6)
-    (seawall.paddle.paddle_velocity), TABLE_POINTS_PER_PERIOD points per period, to t_end
+    (seawall.model.paddle.paddle_velocity), TABLE_POINTS_PER_PERIOD points per period, to t_end
     plus one interval."""
     p = scene.paddle
     t_end = float(scene.time.t_end if t_end is None else t_end)
@@ -300,7 +300,7 @@ def _fields(scene: Scene, mesh: Mesh) -> dict[str, str]:
         rows = "\n".join(f"            ({t:.8g} {u * h:.10g})" for t, u in paddle_table(scene))
         paddle_u = ("        type            variableHeightFlowRateInletVelocity;\n"
                     "        alpha           alpha.water;\n"
-                    "        // eq. (6)'s exact derivative (seawall.paddle.paddle_velocity) x the\n"
+                    "        // eq. (6)'s exact derivative (seawall.model.paddle.paddle_velocity) x the\n"
                     "        // still-water depth at the paddle [m^3/s per metre]\n"
                     f"        flowRate        table\n        (\n{rows}\n        );\n"
                     "        value           uniform (0 0 0);\n")
@@ -661,9 +661,9 @@ def meta_cell(case: Path, scene: Scene) -> float:
 
 
 def reduce_case(case: Path, scene: Scene, output: Path | None = None) -> Path:
-    """The case's output in the SPH results layout (seawall.results), `case`/results.h5."""
-    from .. import results as res
-    from ..reduce import _peaks
+    """The case's output in the SPH results layout (seawall.io.results), `case`/results.h5."""
+    from seawall.io import results as res
+    from seawall.reduce.wall_pressure import peaks
 
     case = Path(case)
     d = derived(scene)
@@ -685,7 +685,7 @@ def reduce_case(case: Path, scene: Scene, output: Path | None = None) -> Path:
         moment = np.trapezoid(wet * (z - d["y_wall_toe"]), z, axis=1)
     else:
         force = moment = np.full(n, np.nan)
-    peak, when = _peaks(pw, valid, t)
+    peak, when = peaks(pw, valid, t)
     steps = np.arange(1, n + 1, dtype=np.int64)
     wall = {"z": z, "time": t, "step": steps, "n_particles": np.zeros(n, np.int64),
             "pressure_shepard": pw, "pressure_alpha": pw, "valid": valid, "kernel_sum": a,

@@ -1,0 +1,731 @@
+"""Reader of LAMMPS dumps (text, gzip, binary) with a varying number of atoms per frame.
+
+The near-wall, snapshot and gauge dumps of a run are written by dynamic groups, so the number
+of atoms changes from frame to frame, which the MDAnalysis 2.11 LAMMPSDUMP reader cannot
+follow (it sizes frames by the first one: a growing count raises "Number of atoms in
+trajectory changed", a shrinking one silently loses frames); it also shifts every frame so
+that the box's lower corner is at the origin, and reads float32.  :class:`LammpsDump` is
+therefore our own reader: it indexes the frames once, reads only the columns asked for,
+parses many frames per call to ``numpy.loadtxt`` (a binary dump: ``numpy.frombuffer``, no
+parsing) and presents the small trajectory interface that
+:class:`MDAnalysis.analysis.base.AnalysisBase` iterates over.
+
+A last frame cut short (a run stopped while writing) is dropped and reported; a damaged frame
+before it raises :class:`DumpCorruptError`, which names the file, the frame, its step and
+byte offset.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import logging
+import math
+import re
+import struct
+from pathlib import Path
+
+import numpy as np
+
+from seawall.errors import DamagedFile
+
+log = logging.getLogger(__name__)
+
+_KEY = b"ITEM: TIMESTEP"
+_CHUNK = 1 << 24
+
+
+# --------------------------------------------------------------------------------------------
+# The dump reader
+# --------------------------------------------------------------------------------------------
+
+class DumpFrame:
+    """One frame of a LAMMPS text dump: the time-step object the analysis iterates over.
+
+    Attributes: ``frame`` (index in the file), ``step`` (LAMMPS step), ``time`` (step * dt, s),
+    ``n_atoms``, ``box_lo``/``box_hi`` (the dump's box bounds, m) and ``data``: column name ->
+    float64 array in file order, unshifted (the coordinates are exactly what LAMMPS wrote).
+    """
+
+    __slots__ = ("frame", "step", "time", "n_atoms", "box_lo", "box_hi", "data")
+
+    def __init__(self, frame, step, time, box_lo, box_hi, data, n_atoms):
+        self.frame = frame
+        self.step = step
+        self.time = time
+        self.box_lo = box_lo
+        self.box_hi = box_hi
+        self.data = data
+        self.n_atoms = n_atoms
+
+    def __getitem__(self, name):
+        return self.data[name]
+
+    def __repr__(self):
+        return f"<DumpFrame {self.frame} step={self.step} n_atoms={self.n_atoms}>"
+
+
+def _open_binary(path: Path):
+    with open(path, "rb") as fh:
+        magic = fh.read(2)
+    if magic == b"\x1f\x8b":
+        return gzip.open(path, "rb")
+    return open(path, "rb")
+
+
+def _read(fh, n: int) -> bytes:
+    """fh.read(n), but keep what a cut-off gzip stream yields before it ends (EOFError)."""
+    parts, left = [], n
+    read1 = getattr(fh, "read1", fh.read)  # read() would drop the bytes before the error
+    while left > 0:
+        try:
+            part = read1(left)
+        except EOFError:  # "Compressed file ended before the end-of-stream marker"
+            break
+        if not part:
+            break
+        parts.append(part)
+        left -= len(part)
+    return b"".join(parts)
+
+
+_HEADER = re.compile(rb"ITEM: TIMESTEP\n(\d+)\nITEM: NUMBER OF ATOMS\n(\d+)\n"
+                     rb"ITEM: BOX BOUNDS[^\n]*\n([^\n]*)\n([^\n]*)\n([^\n]*)\n"
+                     rb"ITEM: ATOMS ([^\n]*)\n")
+_COLUMNS_CACHE: dict = {}
+# box lines -> (lo, hi): a fixed box repeats the same three lines in every frame, and parsing
+# them was a third of the index time; bounded, for shrink-wrapped boxes that change every frame
+_BOX_CACHE: dict = {}
+_BOX_CACHE_SIZE = 4096
+
+
+def _parse_box(lines) -> tuple:
+    box = _BOX_CACHE.get(lines)
+    if box is None:
+        lo, hi = [], []
+        for line in lines:
+            fields = line.split()
+            lo.append(float(fields[0]))
+            hi.append(float(fields[1]))
+        if len(_BOX_CACHE) >= _BOX_CACHE_SIZE:
+            _BOX_CACHE.clear()
+        box = _BOX_CACHE[lines] = (tuple(lo), tuple(hi))
+    return box
+
+
+# LAMMPS binary dumps (``dump custom`` to a file ending in .bin): every frame starts with
+# the magic string (int64 -10, "DUMPCUSTOM"), endian (int 1) and format revision (int 2),
+# then ntimestep, natoms (int64), triclinic, 6 boundary flags (int), the box (6 doubles, 9
+# with the tilt factors), nfield (int), the unit style (int length + chars), a time flag
+# (char, + double), the column names (int length + chars) and the number of chunks (int);
+# each chunk is an int count and that many doubles, nfield per atom (one chunk per rank).
+_BIN_MAGIC = struct.pack("<q", -10) + b"DUMPCUSTOM"
+_BIN_REVISION = 2
+
+
+def _is_binary_dump(path: Path) -> bool:
+    with open(path, "rb") as fh:
+        return fh.read(len(_BIN_MAGIC)) == _BIN_MAGIC
+
+
+def _parse_binary_header(buf, pos: int, size: int):
+    """(step, natoms, lo, hi, columns, nfield, nchunk, end) of the binary frame header at
+    `pos`, None if the file ends inside it; ValueError if it is not a frame header."""
+    def take(fmt, at):
+        n = struct.calcsize(fmt)
+        if at + n > size:
+            raise EOFError
+        return struct.unpack_from(fmt, buf, at), at + n
+
+    try:
+        if pos + len(_BIN_MAGIC) > size:
+            raise EOFError
+        if buf[pos:pos + len(_BIN_MAGIC)] != _BIN_MAGIC:
+            raise ValueError("no binary frame header (magic string) here")
+        (endian, revision, step, natoms, triclinic), at = take("<iiqqi", pos + len(_BIN_MAGIC))
+        if endian != 1 or revision != _BIN_REVISION:
+            raise ValueError(f"endian flag {endian} / format revision {revision} (this reader: "
+                             f"little-endian, revision {_BIN_REVISION})")
+        if natoms < 0 or triclinic not in (0, 1):
+            raise ValueError(f"natoms = {natoms}, triclinic = {triclinic}")
+        at += 6 * 4  # boundary flags
+        box, at = take("<9d" if triclinic else "<6d", at)
+        (nfield, ulen), at = take("<ii", at)
+        if nfield < 1 or not 0 <= ulen < 256:
+            raise ValueError(f"nfield = {nfield}, unit-style length {ulen}")
+        at += ulen
+        (tflag,), at = take("<b", at)
+        if tflag:
+            at += 8
+        (clen,), at = take("<i", at)
+        if not 0 < clen < 1 << 16:
+            raise ValueError(f"column-names length {clen}")
+        if at + clen > size:
+            raise EOFError
+        columns = tuple(bytes(buf[at:at + clen]).decode("ascii").split())
+        at += clen
+        (nchunk,), at = take("<i", at)
+    except EOFError:
+        return None
+    except (struct.error, UnicodeDecodeError) as exc:
+        raise ValueError(str(exc)) from None
+    if len(columns) != nfield or nchunk < 0:
+        raise ValueError(f"{len(columns)} column names for nfield = {nfield}, {nchunk} chunks")
+    lo, hi = (box[0], box[2], box[4]), (box[1], box[3], box[5])
+    return step, natoms, lo, hi, columns, nfield, nchunk, at
+
+
+def _parse_header(buf: bytes, start: int):
+    """Parse the frame header at buf[start:].  None if buf ends inside it.
+
+    The usual 9-line header is matched by one regular expression; anything else (or a
+    header cut by the end of the buffer) goes through the line-by-line parser.
+    """
+    m = _HEADER.match(buf, start)
+    if m is not None:
+        try:
+            step, n_atoms, b1, b2, b3, names = m.groups()
+            lo, hi = _parse_box((b1, b2, b3))
+            cols = _COLUMNS_CACHE.get(names)
+            if cols is None:
+                cols = _COLUMNS_CACHE.setdefault(
+                    names, tuple(c.decode() for c in names.split()))
+            return int(step), int(n_atoms), lo, hi, cols, m.end()
+        except (ValueError, IndexError):
+            pass  # let the general parser say what is wrong
+    return _parse_header_lines(buf, start)
+
+
+def _parse_header_lines(buf: bytes, start: int):
+    """Line-by-line header parser (any ITEM order); None if buf ends inside the header.
+
+    Returns (step, n_atoms, lo[3], hi[3], columns, end) with end the offset of the first atom
+    line.  Raises ValueError for a complete but malformed header.
+    """
+    lines = []
+    p = start
+    while True:
+        q = buf.find(b"\n", p)
+        if q < 0:
+            return None
+        line = buf[p:q].strip()
+        lines.append(line)
+        p = q + 1
+        if line.startswith(b"ITEM: ATOMS"):
+            break
+        if len(lines) > 16:
+            raise ValueError("no 'ITEM: ATOMS' line within 16 lines of 'ITEM: TIMESTEP'")
+    step = n_atoms = columns = None
+    lo, hi = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
+    i = 0
+    while i < len(lines):
+        item = lines[i]
+        if item == b"ITEM: TIMESTEP":
+            step = int(lines[i + 1])
+            i += 2
+        elif item == b"ITEM: NUMBER OF ATOMS":
+            n_atoms = int(lines[i + 1])
+            i += 2
+        elif item.startswith(b"ITEM: BOX BOUNDS"):
+            for d in range(3):
+                fields = lines[i + 1 + d].split()
+                lo[d], hi[d] = float(fields[0]), float(fields[1])
+            i += 4
+        elif item.startswith(b"ITEM: ATOMS"):
+            columns = tuple(c.decode() for c in item.split()[2:])
+            i += 1
+        else:
+            raise ValueError(f"unexpected header line {item[:60]!r}")
+    if step is None or n_atoms is None or columns is None or n_atoms < 0:
+        raise ValueError("header lacks TIMESTEP, NUMBER OF ATOMS or ATOMS")
+    return step, n_atoms, lo, hi, columns, p
+
+
+class DumpCorruptError(DamagedFile):
+    """A damaged dump frame before the last one (the last one cut short is only *truncated*).
+
+    ``filename``, ``frame`` (index in the file), ``step`` (None if its header is unreadable),
+    ``byte`` (offset of the frame in the file, decompressed for gzip; None if unknown) and
+    ``reason`` say where and what; :func:`reduce_run` sets ``results_path`` when it saved the
+    frames before this one.
+    """
+
+    def __init__(self, filename, frame: int, reason: str, *, step=None, byte=None):
+        self.filename = Path(filename)
+        self.frame, self.step, self.byte, self.reason = int(frame), step, byte, reason
+        self.results_path = None
+        where = ", ".join(p for p in (None if step is None else f"step {step}",
+                                      None if byte is None else f"byte {byte}") if p)
+        super().__init__(f"{self.filename}: frame {self.frame}{f' ({where})' if where else ''} "
+                         f"is corrupt: {reason}")
+
+    def __reduce__(self):  # picklable across the multiprocessing backend
+        return (_corrupt_error, (str(self.filename), self.frame, self.reason, self.step,
+                                 self.byte, self.results_path))
+
+
+def _corrupt_error(filename, frame, reason, step, byte, results_path):
+    err = DumpCorruptError(filename, frame, reason, step=step, byte=byte)
+    err.results_path = results_path
+    return err
+
+
+class _DumpSlice:
+    """The frames trajectory[sel] of a :class:`LammpsDump`: sized, lazily iterable."""
+
+    def __init__(self, reader, indices):
+        self._reader = reader
+        self._indices = np.asarray(indices, dtype=np.int64)
+
+    def __len__(self):
+        return len(self._indices)
+
+    def __iter__(self):
+        return self._reader._iter_frames(self._indices)
+
+
+class LammpsDump:
+    """Reader of a LAMMPS text dump (plain or gzip) or binary dump (``dump custom`` to a .bin
+    file; detected by its magic string) with a varying number of atoms per frame.
+
+    Parameters
+    ----------
+    path : dump file (``.gz`` detected by its magic bytes).
+    dt : time step [s]; frame time = step * dt.
+    columns : the dump columns to parse (default type, x, y, c_rho); others are skipped.
+    batch_atoms : about how many atom lines one ``numpy.loadtxt`` call parses.
+    on_corrupt : "raise" (default) or "stop", for a damaged frame before the last one.
+
+    A last frame cut short (a run stopped while writing) is dropped; ``truncated`` is then
+    True and ``warnings`` says what was lost.  Every earlier frame stays readable.  A damaged
+    frame before the last one (a malformed header, a wrong number of atom lines, an atom line
+    that does not parse) raises :class:`DumpCorruptError` (a ValueError) naming the file and
+    the frame: when the index is built (malformed header) or when the frame is read.  With
+    on_corrupt="stop" the index also counts every frame's atom lines and ends before the first
+    damaged frame instead; ``corrupt`` is then that DumpCorruptError (else None) and
+    ``warnings`` says what was left out.  :meth:`keep_frames` cuts the index further (after a
+    frame found damaged while reading).
+    """
+
+    transformations = ()  # what AnalysisBase looks at before a parallel run
+
+    def __init__(self, path, dt: float = 1.0, columns=("type", "x", "y", "c_rho"),
+                 batch_atoms: int = 400_000, on_corrupt: str = "raise"):
+        self.filename = Path(path)
+        if not self.filename.is_file():
+            raise FileNotFoundError(f"dump file not found: {self.filename}")
+        if not (float(dt) > 0 and math.isfinite(dt)):
+            raise ValueError(f"dt must be a finite time step > 0 s, got {dt!r}")
+        self.dt = float(dt)
+        self.batch_atoms = int(batch_atoms)
+        self.warnings: list[str] = []
+        self.truncated = False
+        if on_corrupt not in ("raise", "stop"):
+            raise ValueError(f"on_corrupt must be 'raise' or 'stop', got {on_corrupt!r}")
+        self.on_corrupt = on_corrupt
+        self.corrupt: DumpCorruptError | None = None
+        self._fh = None
+        self._lines_checked = False  # every indexed frame's atom lines counted
+        self.binary = _is_binary_dump(self.filename)
+        self._chunks: list = []  # binary: per frame [(byte offset, doubles)] of its chunks
+        if self.binary:
+            self._index_binary()
+        else:
+            self._index()
+        self.set_columns(columns)
+
+    # -- indexing ------------------------------------------------------------------------
+    def _index(self):
+        recs = []
+        stop = self.on_corrupt == "stop"
+        corrupt = None  # (frame, reason, step, byte) of the first damaged frame (stop mode)
+        lines = 0  # atom lines of the last indexed frame seen so far (stop mode)
+        with _open_binary(self.filename) as fh:
+            buf, base, i, eof = b"", 0, 0, False
+            while True:
+                j = buf.find(_KEY, i)
+                if j >= 0:
+                    try:
+                        hdr = _parse_header(buf, j)
+                    except (ValueError, IndexError) as exc:
+                        hdr = exc
+                    if stop and recs and hdr is not None:
+                        # the previous frame ends here: did it have its atom lines?
+                        lines += buf.count(b"\n", i, j)
+                        if lines != recs[-1][3]:
+                            k = len(recs) - 1
+                            corrupt = (k, f"has {lines} atom lines, header says {recs[-1][3]}",
+                                       recs[-1][2], recs[-1][0])
+                            buf = buf[:j]
+                            break
+                        lines = 0
+                        i = j
+                    if hdr is None and not eof:
+                        if stop:
+                            lines += buf.count(b"\n", i, j)
+                        base += j
+                        buf, i = buf[j:], 0
+                        chunk = _read(fh, _CHUNK)
+                        eof = not chunk
+                        buf += chunk
+                        continue
+                    if hdr is None:  # the file ends inside this header
+                        self._truncate(f"frame {len(recs)} (header at byte {base + j}) is "
+                                       f"incomplete at the end of the file and was dropped")
+                        buf = buf[:j]  # the previous frame ends where this header starts
+                        break
+                    if isinstance(hdr, Exception):
+                        if stop:
+                            corrupt = (len(recs), f"malformed frame header: {hdr}", None,
+                                       base + j)
+                            buf = buf[:j]  # the previous frame ends where this header starts
+                            break
+                        raise DumpCorruptError(self.filename, len(recs),
+                                               f"malformed frame header at byte {base + j}: {hdr}",
+                                               byte=base + j) from hdr
+                    step, n, lo, hi, cols, end = hdr
+                    recs.append((base + j, base + end, step, n, lo, hi, cols))
+                    i = end
+                    continue
+                if eof:
+                    break
+                keep = max(i, len(buf) - len(_KEY) + 1)
+                if stop and recs:
+                    lines += buf.count(b"\n", i, keep)
+                base += keep
+                buf, i = buf[keep:], 0
+                chunk = _read(fh, _CHUNK)
+                eof = not chunk
+                buf += chunk
+            file_end = base + len(buf)
+        self._lines_checked = stop
+        starts = [r[0] for r in recs]
+        self._store_index(recs, starts[1:] + [file_end])
+        if corrupt is not None:
+            self._stop_before(*corrupt)
+        elif recs and not self._frame_complete(len(recs) - 1, buf, base):
+            k = len(recs) - 1
+            self._truncate(f"frame {k} (step {self.steps[k]}) has fewer than its "
+                           f"{self.n_atoms[k]} atom lines at the end of the file and was dropped")
+            self.keep_frames(k)
+
+    def _store_index(self, recs, ends, chunks=()):
+        """The index arrays from recs = [(frame start, atom data start, step, natoms, box lo,
+        box hi, columns)] and each frame's end byte."""
+        if recs and len({r[6] for r in recs}) != 1:
+            raise ValueError(f"{self.filename}: the ATOMS columns change between frames")
+        self.file_columns = recs[0][6] if recs else ()
+        self._offsets = np.array([r[0] for r in recs], dtype=np.int64)
+        self._atoms_offsets = np.array([r[1] for r in recs], dtype=np.int64)
+        self._ends = np.array(ends, dtype=np.int64)
+        self.steps = np.array([r[2] for r in recs], dtype=np.int64)
+        self.n_atoms = np.array([r[3] for r in recs], dtype=np.int64)
+        self.box_lo = np.array([r[4] for r in recs], dtype=float).reshape(-1, 3)
+        self.box_hi = np.array([r[5] for r in recs], dtype=float).reshape(-1, 3)
+        self._chunks = list(chunks)
+
+    def _stop_before(self, k, reason, step, byte):
+        """on_corrupt="stop": frame k is damaged; keep the frames before it."""
+        self.corrupt = DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
+        self.keep_frames(k, f"{self.corrupt}; the {k} frames before it are kept, the rest of "
+                            f"the file is not read")
+
+    def _index_binary(self):
+        """The frame index of a LAMMPS binary dump (see _parse_binary_header): a header that
+        does not parse, or chunks that do not hold natoms x nfield values, is a damaged frame
+        (raised, or with on_corrupt="stop" the end of the index); a last frame the file ends
+        inside is dropped as truncated."""
+        import mmap
+
+        recs, chunks, ends = [], [], []
+        corrupt = None  # (frame, reason, step, byte)
+        size = self.filename.stat().st_size
+        with open(self.filename, "rb") as fh, \
+                mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ) as buf:
+            pos = 0
+            while pos < size:
+                k = len(recs)
+                try:
+                    hdr = _parse_binary_header(buf, pos, size)
+                except ValueError as exc:
+                    corrupt = (k, f"malformed binary frame header: {exc}", None, pos)
+                    break
+                if hdr is None:
+                    self._truncate(f"frame {k} (header at byte {pos}) is incomplete at the "
+                                   f"end of the file and was dropped")
+                    break
+                step, natoms, lo, hi, cols, nfield, nchunk, at = hdr
+                parts, total, cut = [], 0, False
+                for _ in range(nchunk):
+                    if at + 4 > size:
+                        cut = True
+                        break
+                    (count,) = struct.unpack_from("<i", buf, at)
+                    if count < 0 or count % nfield:
+                        break
+                    if at + 4 + 8 * count > size:
+                        cut = True
+                        break
+                    parts.append((at + 4, count))
+                    total += count
+                    at += 4 + 8 * count
+                if cut:
+                    self._truncate(f"frame {k} (step {step}) has fewer than its {natoms} atoms "
+                                   f"at the end of the file and was dropped")
+                    break
+                if len(parts) != nchunk or total != natoms * nfield:
+                    corrupt = (k, f"its chunks hold {total} values, the header says {natoms} "
+                                  f"atoms x {nfield} columns", step, pos)
+                    break
+                recs.append((pos, parts[0][0] if parts else at, step, natoms, lo, hi, cols))
+                chunks.append(parts)
+                ends.append(at)
+                pos = at
+        if corrupt is not None and self.on_corrupt == "raise":
+            k, reason, step, byte = corrupt
+            raise DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
+        self._lines_checked = True
+        self._store_index(recs, ends, chunks)
+        if corrupt is not None:  # stop mode
+            self._stop_before(*corrupt)
+
+    def keep_frames(self, k: int, warning: str | None = None):
+        """Keep only the first k frames in the index (and say why in ``warnings``)."""
+        for name in ("_offsets", "_atoms_offsets", "_ends", "steps", "n_atoms",
+                     "box_lo", "box_hi", "_chunks"):
+            setattr(self, name, getattr(self, name)[:k])
+        if warning:
+            self.warnings.append(warning)
+            log.warning(warning)
+
+    def _truncate(self, message):
+        self.truncated = True
+        msg = f"{self.filename.name}: truncated dump: {message}"
+        self.warnings.append(msg)
+        log.warning(msg)
+
+    def _frame_complete(self, k, tail=b"", tail_base=0) -> bool:
+        # the end of the file is usually still in the index buffer `tail` (no second pass
+        # over a gzip stream just to look at its last frame)
+        start, end = int(self._atoms_offsets[k]), int(self._ends[k])
+        if tail_base <= start and end - tail_base <= len(tail):
+            block = tail[start - tail_base:end - tail_base]
+        else:
+            block = self._read_block(k)
+        n = int(self.n_atoms[k])
+        if n == 0:
+            return block.strip() == b""
+        if block.count(b"\n") != n or not block.endswith(b"\n"):
+            return False
+        last = block[block.rfind(b"\n", 0, len(block) - 1) + 1:]
+        return len(last.split()) == len(self.file_columns)
+
+    # -- columns and raw access ----------------------------------------------------------
+    def set_columns(self, columns):
+        columns = tuple(columns)
+        missing = [c for c in columns if c not in self.file_columns]
+        if missing and len(self):
+            raise ValueError(f"{self.filename}: dump lacks columns {missing}; it has "
+                             f"{list(self.file_columns)}")
+        self.columns = columns
+        self._usecols = tuple(self.file_columns.index(c) for c in columns) if len(self) else ()
+
+    def _file(self):
+        if self._fh is None:
+            self._fh = _open_binary(self.filename)
+        return self._fh
+
+    def _read_block(self, k) -> bytes:
+        fh = self._file()
+        start, end = int(self._atoms_offsets[k]), int(self._ends[k])
+        fh.seek(start)
+        return _read(fh, end - start)
+
+    def close(self):
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # pragma: no cover - interpreter shutdown
+            pass
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_fh"] = None
+        return state
+
+    # -- trajectory interface ------------------------------------------------------------
+    @property
+    def n_frames(self) -> int:
+        return len(self._offsets)
+
+    def __len__(self):
+        return self.n_frames
+
+    @property
+    def times(self):
+        """Frame times step * dt [s]."""
+        return self.steps * self.dt
+
+    def check_slice_indices(self, start, stop, step):
+        for name, v in (("start", start), ("stop", stop), ("step", step)):
+            if v is not None and not isinstance(v, (int, np.integer)):
+                raise TypeError(f"{name} must be an integer or None, got {v!r}")
+        if step is not None and step <= 0:
+            raise ValueError(f"step must be a positive integer, got {step}")
+        return slice(start, stop, step).indices(self.n_frames)
+
+    def __getitem__(self, sel):
+        if isinstance(sel, (int, np.integer)):
+            k = int(sel)
+            if k < 0:
+                k += self.n_frames
+            if not 0 <= k < self.n_frames:
+                raise IndexError(f"frame {sel} out of range (n_frames = {self.n_frames})")
+            return next(self._iter_frames(np.array([k])))
+        if isinstance(sel, slice):
+            return _DumpSlice(self, np.arange(*self.check_slice_indices(sel.start, sel.stop,
+                                                                        sel.step)))
+        sel = np.asarray(sel)
+        if sel.dtype == bool:
+            if sel.shape != (self.n_frames,):
+                raise IndexError("boolean frame mask must have one entry per frame")
+            sel = np.flatnonzero(sel)
+        sel = sel.astype(np.int64)
+        sel = np.where(sel < 0, sel + self.n_frames, sel)
+        if np.any((sel < 0) | (sel >= self.n_frames)):
+            raise IndexError(f"frame index out of range (n_frames = {self.n_frames})")
+        return _DumpSlice(self, sel)
+
+    def __iter__(self):
+        return self._iter_frames(np.arange(self.n_frames))
+
+    def _iter_frames(self, indices):
+        """Yield DumpFrames for `indices`, parsing up to batch_atoms lines per loadtxt call."""
+        pos = 0
+        total = len(indices)
+        while pos < total:
+            stop = pos + 1
+            acc = int(self.n_atoms[indices[pos]])
+            while stop < total and acc + self.n_atoms[indices[stop]] <= self.batch_atoms:
+                acc += int(self.n_atoms[indices[stop]])
+                stop += 1
+            batch = indices[pos:stop]
+            yield from self._parse_batch(batch)
+            pos = stop
+
+    def _parse_batch_binary(self, batch):
+        fh = self._file()
+        columns, usecols, dt = self.columns, list(self._usecols), self.dt
+        lo, hi = self.box_lo, self.box_hi
+        nfield = len(self.file_columns)
+        k = 0
+        while k < len(batch):  # one read per run of consecutive frames
+            m = k
+            while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
+                m += 1
+            start = int(self._offsets[batch[k]])
+            fh.seek(start)
+            raw = _read(fh, int(self._ends[batch[m]]) - start)
+            for f in batch[k:m + 1]:
+                n = int(self.n_atoms[f])
+                parts = [np.frombuffer(raw, dtype="<f8", count=c, offset=o - start)
+                         for o, c in self._chunks[f]]
+                flat = parts[0] if len(parts) == 1 else np.concatenate(parts or [np.empty(0)])
+                table = flat.reshape(n, nfield)[:, usecols]  # a copy: writeable, own memory
+                step = int(self.steps[f])
+                yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
+                                {c: table[:, i] for i, c in enumerate(columns)}, n)
+            k = m + 1
+
+    def _parse_batch(self, batch):
+        fh = self._file()
+        batch = [int(f) for f in batch]
+        if self.binary:
+            yield from self._parse_batch_binary(batch)
+            return
+        starts, ends = self._atoms_offsets[batch].tolist(), self._ends[batch].tolist()
+        counts = self.n_atoms[batch].tolist()
+        blocks = []
+        k = 0
+        while k < len(batch):  # one read per run of consecutive frames
+            m = k
+            while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
+                m += 1
+            start = starts[k]
+            fh.seek(start)
+            raw = _read(fh, ends[m] - start)
+            for n in range(k, m + 1):
+                block = raw[starts[n] - start:ends[n] - start]
+                if not self._lines_checked:  # (the stop-mode index has counted them)
+                    n_lines = block.count(b"\n")
+                    if n_lines != counts[n]:
+                        f = batch[n]
+                        raise DumpCorruptError(self.filename, f, f"has {n_lines} atom lines, "
+                                               f"header says {counts[n]}",
+                                               step=int(self.steps[f]),
+                                               byte=int(self._offsets[f]))
+                blocks.append(block)
+            k = m + 1
+        total = sum(counts)
+        ncols = len(self.columns)
+        if total == 0 or ncols == 0:
+            table = np.empty((total, ncols))
+        else:
+            table = self._parse_lines(b"".join(blocks))
+            if table is None:
+                self._raise_unreadable(batch, blocks)
+        columns, dt, lo, hi = self.columns, self.dt, self.box_lo, self.box_hi
+        a = 0
+        for f, n in zip(batch, counts):
+            rows = table[a:a + n]
+            a += n
+            step = int(self.steps[f])
+            yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
+                            {c: rows[:, i] for i, c in enumerate(columns)}, n)
+
+    def _parse_lines(self, text: bytes):
+        """The atom lines `text` as a float table of the selected columns; None if one does
+        not parse.  LAMMPS separates the fields by one space; numpy's loadtxt splits on that
+        single character ~5 % faster than on any whitespace.  That fast path is taken only when
+        the first line splits into exactly the file's columns that way (a file with padded
+        fields takes the whitespace parser); loadtxt refuses a later line with another count,
+        and both parsers convert the same field text, so the numbers are identical."""
+        first = text[:text.find(b"\n")]
+        fields = first.split(b" ")
+        fast = len(fields) == len(self.file_columns) and all(fields)
+        try:
+            if fast:
+                try:
+                    return np.loadtxt(io.BytesIO(text), usecols=self._usecols, ndmin=2,
+                                      dtype=float, comments=None, delimiter=" ")
+                except ValueError:
+                    pass  # e.g. a double space in a later line: let the general parser judge
+            return np.loadtxt(io.BytesIO(text), usecols=self._usecols, ndmin=2, dtype=float,
+                              comments=None)
+        except ValueError:
+            return None
+
+    def _raise_unreadable(self, batch, blocks):
+        """A batch did not parse: raise DumpCorruptError for its first unreadable frame."""
+        for f, block in zip(batch, blocks):
+            if not block.strip():
+                continue
+            try:
+                np.loadtxt(io.BytesIO(block), usecols=self._usecols, ndmin=2, dtype=float,
+                           comments=None)
+            except ValueError as exc:
+                raise DumpCorruptError(self.filename, int(f), f"atom lines do not parse: {exc}",
+                                       step=int(self.steps[f]),
+                                       byte=int(self._offsets[f])) from None
+        raise DumpCorruptError(self.filename, int(batch[0]), "atom lines do not parse")
+

@@ -1,0 +1,126 @@
+"""Run LAMMPS: `run_lammps(...)` starts `mpirun -np N lmp -in ...` and raises with the log tail.
+
+foamlib style: keyword-only arguments, one error type that carries what the user needs to see
+(the command, the exit code and the tail of log.lammps), and nothing written is removed on
+failure.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from seawall.errors import RunFailed
+from seawall.run.runtime import executable, lammps_env
+
+LOG_TAIL_LINES = 40
+
+
+class LammpsError(RunFailed):
+    """A LAMMPS run failed; the message holds the command, exit code and the log tail."""
+
+    def __init__(self, message: str, *, returncode: int | None, log_tail: str, command: list[str]):
+        super().__init__(message)
+        self.returncode = returncode
+        self.log_tail = log_tail
+        self.command = command
+
+
+@dataclass(frozen=True)
+class LammpsRun:
+    command: list[str]
+    cwd: Path
+    log: Path
+    wall_time: float  # s
+
+
+def tail(path: Path, lines: int = LOG_TAIL_LINES) -> str:
+    """The last `lines` lines of a text file ('' if it does not exist)."""
+    try:
+        with open(path, "rb") as fh:
+            fh.seek(0, 2)
+            size = fh.tell()
+            fh.seek(max(0, size - 200 * lines))
+            text = fh.read().decode(errors="replace")
+    except FileNotFoundError:
+        return ""
+    return "\n".join(text.splitlines()[-lines:])
+
+
+def lammps_command(*, input: Path, np: int = 1, variables: Mapping[str, object] | None = None,
+                   log: str = "log.lammps", screen: bool = True) -> list[str]:
+    """The argv of one LAMMPS run (mpirun only when np > 1)."""
+    cmd = [executable("mpirun"), "-np", str(np)] if np > 1 else []
+    cmd += [executable("lmp"), "-in", str(input), "-log", log, "-nocite"]
+    if not screen:
+        cmd += ["-screen", "none"]
+    for name, value in (variables or {}).items():
+        cmd += ["-var", str(name), str(value)]
+    return cmd
+
+
+def run_lammps(*, input: Path | str, cwd: Path | str, np: int = 1,
+               variables: Mapping[str, object] | None = None, log: str = "log.lammps",
+               timeout: float | None = None, on_line: Callable[[str], None] | None = None,
+               stdout_file: str | None = "lammps.out") -> LammpsRun:
+    """Run `lmp -in input` in `cwd` on `np` MPI ranks with `-var` overrides.
+
+    Screen output goes to `cwd/stdout_file` and, line by line, to `on_line` (for progress).
+    Raises LammpsError with the tail of the log if LAMMPS exits non-zero or times out.
+    """
+    cwd = Path(cwd)
+    cwd.mkdir(parents=True, exist_ok=True)
+    cmd = lammps_command(input=Path(input).resolve(), np=np, variables=variables, log=log)
+    start = time.perf_counter()
+    out = open(cwd / stdout_file, "w") if stdout_file else None
+    try:
+        with subprocess.Popen(cmd, cwd=cwd, env=lammps_env(), stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, bufsize=1) as proc:
+            assert proc.stdout is not None
+            deadline = None if timeout is None else start + timeout
+            for line in proc.stdout:
+                if out:
+                    out.write(line)
+                if on_line:
+                    on_line(line)
+                if deadline is not None and time.perf_counter() > deadline:
+                    proc.kill()
+                    break
+            returncode = proc.wait()
+    finally:
+        if out:
+            out.close()
+    elapsed = time.perf_counter() - start
+    if returncode != 0 or (timeout is not None and elapsed > timeout):
+        log_tail = tail(cwd / log) or (tail(cwd / stdout_file) if stdout_file else "")
+        reason = "timed out" if returncode != 0 and timeout is not None and elapsed > timeout else \
+            f"exited with code {returncode}"
+        raise LammpsError(f"LAMMPS {reason} in {cwd}\ncommand: {' '.join(cmd)}\n"
+                          f"--- last lines of {log} ---\n{log_tail}",
+                          returncode=returncode, log_tail=log_tail, command=cmd)
+    return LammpsRun(command=cmd, cwd=cwd, log=cwd / log, wall_time=elapsed)
+
+
+def parse_thermo(text: str) -> list[dict[str, list[float]]]:
+    """Thermo blocks of a LAMMPS log: one {column: values} dict per `run` (header `Step ...`)."""
+    blocks: list[dict[str, list[float]]] = []
+    columns: list[str] | None = None
+    for line in text.splitlines():
+        words = line.split()
+        if words[:1] == ["Step"]:
+            columns = words
+            blocks.append({c: [] for c in columns})
+        elif columns is not None:
+            if line.startswith("Loop time") or line.startswith("ERROR") or len(words) != len(columns):
+                columns = None if not line.startswith("WARNING") else columns
+                continue
+            try:
+                values = [float(w) for w in words]
+            except ValueError:
+                continue
+            for c, v in zip(columns, values):
+                blocks[-1][c].append(v)
+    return blocks

@@ -1,0 +1,152 @@
+"""Scene -> LAMMPS run directory: the resolved scene, the versions, and the run itself.
+
+The run directory's files are named in seawall.run.rundir.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from seawall.run.guards import explain, guard_settings
+from seawall.run.lammps import LammpsError, LammpsRun, run_lammps, tail
+from seawall.run.provenance import versions
+from seawall.run.resume import ResumeError, prepare_resume
+from seawall.run.rundir import RunDir
+from seawall.run.runtime import repo_root
+from seawall.run.wave_vars import lammps_vars
+from seawall.scene import Scene, derived, geometry, paddle_motion
+
+
+def wave_input() -> Path:
+    return repo_root() / "inputs" / "wave.in"
+
+
+def run_metadata(scene: Scene) -> dict:
+    """Everything a reducer needs to know about a run, in SI units, JSON-able."""
+    d = dict(derived(scene))
+    d.update(rho0=scene.fluid.rho0, gamma=scene.fluid.gamma, g=scene.fluid.g,
+             dx=scene.resolution.dx, x0=scene.geometry.x0,
+             probe_heights=[float(y) for y in geometry.probe_heights(scene)],
+             t_end=scene.time.t_end, kernel=scene.resolution.kernel, dimension=2)
+    d["guard"] = guard_settings(scene)  # fix sph/guard's bounds (wave.in's run guard block)
+    p = scene.paddle
+    A, omega = paddle_motion(scene)  # as given, or from the target waves (Biesel)
+    d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=A,
+                                              lam=p.lam, omega=omega, t_start=p.t_start)
+    return {"scene": scene.to_dict(), "derived": d, "lammps_vars": lammps_vars(scene),
+            "versions": versions()}
+
+
+def write_run_json(scene: Scene, run_dir: Path) -> Path:
+    return RunDir(run_dir).write_meta(run_metadata(scene))
+
+
+class Progress:
+    """Turns thermo lines into 'simulated time, steps/s, ETA' on a stream, every few seconds."""
+
+    def __init__(self, t_end: float, stream=None, every: float = 5.0):
+        # None: sys.stderr as it is when the run starts (not when this module was imported)
+        self.t_end, self.stream, self.every = t_end, stream or sys.stderr, every
+        self.last_print = -1e9
+        self.columns: list[str] | None = None
+        # (step, simulated time, wall time) at the first thermo line: a resumed run starts at t > 0
+        self.first: tuple[float, float, float] | None = None
+
+    def __call__(self, line: str) -> None:
+        words = line.split()
+        if words[:2] == ["Step", "Time"]:
+            self.columns = words
+            return
+        if self.columns is None or len(words) != len(self.columns):
+            if line.startswith("Loop time"):
+                self.columns = None
+            return
+        try:
+            step, t = float(words[0]), float(words[1])
+        except ValueError:
+            return
+        now = time.perf_counter()
+        if self.first is None:
+            self.first = (step, t, now)
+            return
+        if now - self.last_print < self.every and t < self.t_end:
+            return
+        self.last_print = now
+        step0, t0, wall0 = self.first
+        elapsed = now - wall0
+        rate = (step - step0) / elapsed if elapsed > 0 else float("nan")
+        sim_rate = (t - t0) / elapsed if elapsed > 0 else float("nan")
+        eta = (self.t_end - t) / sim_rate if sim_rate > 0 else float("nan")
+        self.stream.write(f"  t = {t:8.3f} / {self.t_end:g} s   {rate:9.0f} steps/s   "
+                          f"ETA {eta / 60:6.1f} min\n")
+        self.stream.flush()
+
+
+@dataclass(frozen=True)
+class RunResult:
+    run_dir: Path
+    lammps: LammpsRun
+
+
+def run_scene(scene: Scene, run_dir: Path | str, *, np: int | None = None,
+              progress: Callable[[str], None] | None = None,
+              timeout: float | None = None) -> RunResult:
+    """Run a (validated) scene with inputs/wave.in in `run_dir` on `np` ranks (default scene's).
+
+    run.json is written before LAMMPS starts, so a failed run still says what it was. A LAMMPS
+    failure raises seawall.run.lammps.LammpsError with the tail of log.lammps, its message led by
+    LAMMPS' ERROR line; a stop by the run guard (fix sph/guard) raises its subclass
+    seawall.run.guards.GuardError, led by the guard's line (cause, time, step, particle) and with
+    that line parsed in ``.stop``. Nothing is deleted: the dumps hold every frame written
+    before the stop, the restart files stay (resume with seawall.run.pipeline.resume_run).
+    """
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_run_json(scene, run_dir)
+    ranks = scene.run.ranks if np is None else np
+    # LAMMPS reads its input lazily, line by line: run a private copy, so editing
+    # inputs/wave.in during a long run cannot derail it (and the run keeps its exact input)
+    script = RunDir(run_dir).wave_in
+    shutil.copyfile(wave_input(), script)
+    result = _run_wave(script, run_dir, ranks, lammps_vars(scene), progress, timeout)
+    return RunResult(run_dir=run_dir, lammps=result)
+
+
+def _run_wave(script: Path, run_dir: Path, ranks: int, variables: dict,
+              progress: Callable[[str], None] | None, timeout: float | None) -> LammpsRun:
+    """run_lammps, with a failure explained by its first line (guard stop or LAMMPS error)."""
+    try:
+        return run_lammps(input=script, cwd=run_dir, np=ranks, variables=variables,
+                          on_line=progress, timeout=timeout)
+    except LammpsError as err:
+        raise explain(err, tail(RunDir(run_dir).screen)) from None
+
+
+def resume_run(run_dir: Path | str, *, np: int | None = None,
+               progress: Callable[[str], None] | None = None,
+               timeout: float | None = None) -> RunResult:
+    """Continue a killed run in `run_dir` from its newest complete restart file.
+
+    Uses the run's own wave.in and the -var values recorded in run.json, plus
+    ``-var restart FILE``; outputs written at or after the restart step are cut off first and
+    the resumed run appends to them (seawall.run.resume), so an uninterrupted and a resumed run
+    have the same frames. `np` defaults to the scene's ranks (a restart file is read on any
+    number of ranks). Errors as run_scene; seawall.run.resume.ResumeError if there is nothing to
+    resume from.
+    """
+    run_dir = Path(run_dir)
+    script = RunDir(run_dir).wave_in
+    if not script.is_file():
+        raise ResumeError(f"cannot resume {run_dir}: it has no wave.in (the run's own copy)")
+    if "label resume" not in script.read_text():
+        raise ResumeError(f"cannot resume {run_dir}: its wave.in predates -var restart")
+    meta, info = prepare_resume(run_dir)
+    ranks = int(meta["scene"].get("run", {}).get("ranks", 1)) if np is None else np
+    variables = {**meta["lammps_vars"], "restart": info.path.name}
+    result = _run_wave(script, run_dir, ranks, variables, progress, timeout)
+    return RunResult(run_dir=run_dir, lammps=result)

@@ -1,0 +1,158 @@
+"""Stability envelope of the paper scene: `seawall bench envelope`.
+
+One-at-a-time sweeps around a coarse baseline of the paper scene (dx = 0.2 m, the first
+T_END s of the paddle law): paddle amplitude 0.5x..2x the paper's, omega 5..15 rad/s, three dx
+levels, CFL from 0.1 to beyond the limit, Mach 0.05..0.2. Each cell is a real run with the run
+guard (fix sph/guard) on: it is either stable, with its peak speed, density range, the atom
+count kept (mass), the kinetic energy at the end over its peak and the density noise (peak
+rms of rho/rho0 - 1 over the fluid, also above the hydrostatic part in units of the design
+Mach number: what the guard's noise bound reads), or stopped, with the guard's cause and the
+simulated time. Output: a CSV and a PNG map.
+"""
+
+from __future__ import annotations
+
+import csv
+import re
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from seawall.run.guards import GuardError, hydrostatic_noise, parse_guard
+from seawall.run.lammps import LammpsError, parse_thermo
+from seawall.run.pipeline import run_scene
+from seawall.run.runtime import repo_root
+from seawall.scene import Scene, derived, load_scene
+
+BASE_DX = 0.2     # m
+T_END = 8.0       # s: the paddle ramp reaches 55 % of its stroke
+PAPER_A = 0.5     # m
+
+SWEEPS = {
+    "amplitude_factor": [0.5, 1.0, 1.5, 2.0],
+    "omega": [5.0, 10.0, 15.0],
+    "dx": [0.2, 0.14, 0.1],
+    "cfl": [0.1, 0.15, 0.2, 0.3, 0.5],
+    "mach": [0.05, 0.1, 0.2],
+}
+BASELINE = {"amplitude_factor": 1.0, "omega": 10.0, "dx": BASE_DX, "cfl": 0.1, "mach": 0.1}
+
+_SEEN = re.compile(r"sph/guard: .*no problem found; max \|v\| = ([0-9.eE+-]+) at t = "
+                   r"([0-9.eE+-]+), rho in \[([0-9.eE+-]+), ([0-9.eE+-]+)\]"
+                   r"(?:, rms\(rho/rho0 - 1\) peak ([0-9.eE+-]+) at t = ([0-9.eE+-]+))?")
+
+
+@dataclass(frozen=True)
+class Cell:
+    parameter: str
+    value: float
+    status: str              # "stable" or the guard cause (or "error")
+    time: float              # s: end of the run, or when the guard fired
+    max_speed: float         # m/s (stable cells; NaN otherwise)
+    rho_min: float           # kg/m^3
+    rho_max: float           # kg/m^3
+    atoms_kept: float        # final / initial atom count (stable cells)
+    ke_end_over_max: float   # kinetic energy at the end / its maximum (stable cells)
+    noise_peak: float        # peak rms(rho/rho0 - 1) over the fluid (stable cells) [-]
+    noise_excess_mach: float  # (noise_peak - g y_swl / c0^2) / design Mach [-]
+    detail: str
+    wall_time: float         # s
+
+
+def cell_scene(parameter: str, value: float, t_end: float = T_END) -> Scene:
+    p = {**BASELINE, parameter: value}
+    scene = load_scene(repo_root() / "inputs" / "scenes" / "seawall_paper.toml")
+    return scene.replace({
+        "resolution.dx": p["dx"], "time.t_end": t_end, "time.cfl": p["cfl"],
+        "fluid.mach": p["mach"], "paddle.amplitude": PAPER_A * p["amplitude_factor"],
+        "paddle.omega": p["omega"], "output.snapshot_interval": 0.0,
+        "output.restart_interval": 0.0, "output.probe_rate": 20.0, "run.ranks": 1,
+        # the envelope's verdicts are those of the default guard (0.5 c0), not of the paper
+        # scene's bound for its paper-resolution paddle jets
+        "guard.speed_over_c0": 0.5})
+
+
+def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END) -> Cell:
+    scene = cell_scene(parameter, value, t_end)
+    run_dir = out_dir / f"{parameter}_{value:g}"
+    nan = float("nan")
+    start = time.perf_counter()
+    try:
+        run_scene(scene, run_dir, np=1)
+    except GuardError as err:
+        s = err.stop
+        return Cell(parameter, value, s.cause, s.time, nan, nan, nan, nan, nan, nan, nan,
+                    s.detail, time.perf_counter() - start)
+    except LammpsError as err:
+        stop = parse_guard(err.log_tail)
+        cause = stop.cause if stop else "error"
+        return Cell(parameter, value, cause, stop.time if stop else nan, nan, nan, nan, nan, nan,
+                    nan, nan, str(err).splitlines()[0][:200], time.perf_counter() - start)
+    log = (run_dir / "log.lammps").read_text()
+    seen = _SEEN.search(log)
+    thermo = parse_thermo(log)[-1]
+    atoms = thermo["Atoms"]
+    ke = thermo["KinEng"]
+    num = (lambda k: float(seen.group(k)) if seen and seen.group(k) else nan)
+    return Cell(parameter, value, "stable", float(thermo["Time"][-1]), num(1), num(3), num(4),
+                atoms[-1] / atoms[0], ke[-1] / max(ke), num(5),
+                noise_excess(scene, num(5)), "", time.perf_counter() - start)
+
+
+def noise_excess(scene: Scene, rms: float) -> float:
+    """rms(rho/rho0 - 1) above the hydrostatic part (guards.hydrostatic_noise), in units of
+    the design Mach number v_max / c0: what the guard's noise bound compares."""
+    return (rms - hydrostatic_noise(scene)) / derived(scene)["mach"]
+
+
+def envelope(out_dir: Path | str = "runs/envelope", *, workers: int = 2,
+             t_end: float = T_END, sweeps: dict | None = None) -> tuple[Path, Path, list[Cell]]:
+    """Run every cell (baseline once), write envelope.csv and envelope.png into out_dir."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    sweeps = SWEEPS if sweeps is None else sweeps
+    jobs = [(p, v) for p, values in sweeps.items() for v in values
+            if v != BASELINE[p] or p == "amplitude_factor"]  # the baseline once
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        cells = list(pool.map(lambda job: run_cell(job[0], job[1], out_dir, t_end), jobs))
+    base = next(c for c in cells if c.parameter == "amplitude_factor" and c.value == 1.0)
+    for p in sweeps:
+        if p != "amplitude_factor" and BASELINE[p] in sweeps[p]:
+            cells.append(Cell(**{**asdict(base), "parameter": p, "value": BASELINE[p]}))
+    cells.sort(key=lambda c: (list(sweeps).index(c.parameter), c.value))
+    csv_path = out_dir / "envelope.csv"
+    with open(csv_path, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(asdict(cells[0])))
+        writer.writeheader()
+        for c in cells:
+            writer.writerow(asdict(c))
+    return csv_path, plot_envelope(cells, out_dir / "envelope.png", t_end), cells
+
+
+def plot_envelope(cells: list[Cell], path: Path, t_end: float) -> Path:
+    import matplotlib.pyplot as plt
+
+    params = list(dict.fromkeys(c.parameter for c in cells))
+    fig, axes = plt.subplots(len(params), 1, figsize=(7, 1.3 * len(params) + 0.8))
+    for ax, p in zip(axes, params):
+        row = [c for c in cells if c.parameter == p]
+        for k, c in enumerate(row):
+            ok = c.status == "stable"
+            ax.add_patch(plt.Rectangle((k, 0), 0.95, 1, color="#7fc97f" if ok else "#f0027f"))
+            text = (f"{c.value:g}\nstable, |v| {c.max_speed:.0f} m/s\n"
+                    f"noise {c.noise_excess_mach:.2f} Ma" if ok else
+                    f"{c.value:g}\n{c.status} at {c.time:.2f} s")
+            ax.text(k + 0.47, 0.5, text, ha="center", va="center", fontsize=7)
+        ax.set_xlim(0, max(len(r) for r in [row]) + 0.05)
+        ax.set_ylim(0, 1)
+        ax.set_yticks([])
+        ax.set_xticks([])
+        ax.set_ylabel(p, rotation=0, ha="right", va="center", fontsize=8)
+    axes[0].set_title(f"Stability envelope, paper scene, first {t_end:g} s "
+                      f"(baseline dx {BASE_DX} m, CFL 0.1, Mach 0.1, A 0.5 m, omega 10 rad/s)",
+                      fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

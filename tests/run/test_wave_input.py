@@ -1,0 +1,151 @@
+"""inputs/wave.in by hand (its own defaults) and via Python (every value from the scene) agree."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from seawall.run.lammps import parse_thermo, run_lammps
+from seawall.run.pipeline import wave_input
+from seawall.run.wave_vars import lammps_vars
+from seawall.scene import derived, geometry, load_scene
+from testkit import SCENES
+
+HAND_DX = 0.1  # wave.in's default: the paper scene at a coarse dx
+TEXT_VARS = ("pairsph", "walldump", "gauge_sel")  # the -var values that are not numbers
+
+
+def read_resolved(path: Path) -> dict[str, str]:
+    pairs = (line.split(None, 1) for line in path.read_text().splitlines() if line.strip())
+    return {k: v.strip() for k, v in pairs}
+
+
+@pytest.fixture(scope="module")
+def two_runs(tmp_path_factory):
+    """The first 50 steps by hand and via Python, serial."""
+    scene = load_scene(SCENES / "seawall_paper.toml").replace({"resolution.dx": HAND_DX})
+    hand = tmp_path_factory.mktemp("hand")
+    piped = tmp_path_factory.mktemp("python")
+    run_lammps(input=wave_input(), cwd=hand, np=1, variables={"run_steps": 50}, timeout=300)
+    run_lammps(input=wave_input(), cwd=piped, np=1,
+               variables={**lammps_vars(scene), "run_steps": 50}, timeout=300)
+    return scene, hand, piped
+
+
+def test_wave_in_defaults_are_the_paper_scene_at_coarse_dx(two_runs):
+    scene, hand, _ = two_runs
+    resolved = read_resolved(hand / "resolved.vars")
+    expected = lammps_vars(scene)
+    for name, value in expected.items():
+        if name in TEXT_VARS:
+            assert resolved[name] == value
+            continue
+        assert float(resolved[name]) == pytest.approx(float(value), rel=1e-12, abs=1e-15), name
+    assert int(resolved["nsteps"]) == derived(scene)["n_steps"]
+
+
+def test_python_vars_reach_lammps_unchanged(two_runs):
+    scene, _, piped = two_runs
+    resolved = read_resolved(piped / "resolved.vars")
+    for name, value in lammps_vars(scene).items():
+        if name in TEXT_VARS:
+            assert resolved[name] == value
+            continue
+        assert float(resolved[name]) == pytest.approx(float(value), rel=1e-15, abs=0), name
+
+
+def test_same_particles_and_same_first_50_steps(two_runs):
+    _, hand, piped = two_runs
+    (t_hand,) = parse_thermo((hand / "log.lammps").read_text())
+    (t_piped,) = parse_thermo((piped / "log.lammps").read_text())
+    assert t_hand["Step"][-1] == t_piped["Step"][-1] == 50
+    assert t_hand["Atoms"] == t_piped["Atoms"]
+    assert t_hand["Atoms"][0] > 7000
+    for column in ("KinEng", "v_vmax_now", "c_rhomin", "c_rhomax", "v_xpad", "f_wall[1]", "f_wall[2]"):
+        assert t_hand[column] == t_piped[column], column
+    assert (hand / "dump.wall.lammpstrj").read_bytes() == (piped / "dump.wall.lammpstrj").read_bytes()
+
+
+def read_snapshot_step0(path: Path):
+    lines = path.read_text().splitlines()
+    n = int(lines[3])
+    cols = lines[8].split()[2:]
+    data = [line.split() for line in lines[9:9 + n]]
+    a = np.array(data, dtype=float)
+    return {c: a[:, i] for i, c in enumerate(cols)}
+
+
+def test_lammps_particles_are_exactly_the_python_geometry(two_runs):
+    scene, _, piped = two_runs
+    snap = read_snapshot_step0(piped / "dump.snap.lammpstrj")
+    expected = {1: geometry.fluid_particles(scene), 2: geometry.boundary_particles(scene)["walls"],
+                3: geometry.boundary_particles(scene)["paddle"]}
+    for atom_type, xy in expected.items():
+        mine = snap["type"] == atom_type
+        got = np.column_stack([snap["x"][mine], snap["y"][mine]])
+        assert len(got) == len(xy), atom_type
+        order = lambda p: p[np.lexsort((p[:, 1], p[:, 0]))]  # noqa: E731
+        np.testing.assert_allclose(order(got), order(xy), rtol=0, atol=1e-7)  # dump has 9 digits
+    counts = geometry.particle_counts(scene)
+    assert counts["total"] == len(snap["id"])
+
+
+def test_scene_without_paddle_or_snapshots_emits_no_such_commands(tmp_path):
+    """Model only what the scene requires: the tank has no paddle and asks for no snapshots."""
+    scene = load_scene(SCENES / "tank_hydrostatic.toml")
+    assert lammps_vars(scene)["paddle"] == "0" and lammps_vars(scene)["snap_every"] == "0"
+    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+               variables={**lammps_vars(scene), "run_steps": 5}, timeout=120)
+    executed = (tmp_path / "log.lammps").read_text().splitlines()
+    assert not [line for line in executed if line.startswith(("fix pad ", "fix padout "))]
+    assert not [line for line in executed if line.startswith("dump snap ")]
+    assert any(line.startswith("dump    wall ") or line.startswith("dump wall ") for line in executed)
+    assert not (tmp_path / "paddle.dat").exists() and not (tmp_path / "dump.snap.lammpstrj").exists()
+    # the paddle column is a fixed wall (type 2), and type 3 is empty
+    counts = geometry.particle_counts(scene)
+    assert counts["paddle"] == 0
+    log = "\n".join(executed)
+    assert f"{counts['walls']} atoms in group walls" in log and "0 atoms in group paddle" in log
+
+
+@pytest.mark.parametrize("treatment", ["lj", "lj+adami"])
+def test_cubic_kernel_scene_runs_the_cubic_pair_style(tmp_path, treatment):
+    """resolution.kernel = "cubic" puts pair sph/taitwater/cubic on every SPH type pair (also
+    the Adami wall layers); the tank at rest stays at rest for 300 steps."""
+    scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
+        {"resolution.kernel": "cubic", "walls.treatment": treatment})
+    assert lammps_vars(scene)["pairsph"] == "sph/taitwater/cubic"
+    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+               variables={**lammps_vars(scene), "run_steps": 300}, timeout=300)
+    executed = (tmp_path / "log.lammps").read_text().splitlines()
+    assert "pair_style   hybrid sph/taitwater/cubic zero" in "\n".join(executed)
+    coeffs = [line for line in executed if line.startswith("pair_coeff") and "sph/" in line]
+    assert coeffs and all("sph/taitwater/cubic" in line for line in coeffs)
+    thermo = parse_thermo("\n".join(executed))[-1]
+    assert thermo["Atoms"][-1] == thermo["Atoms"][0]
+    # at rest: the peak speed stays a small fraction of sqrt(g H) (settling of the lattice)
+    H = scene.geometry.ds
+    assert float(np.max(thermo["v_vmax_now"])) < 0.1 * np.sqrt(scene.fluid.g * H)
+
+
+def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
+    """output.gauges: wave.in dumps the fluid within 2h + dx of each gauge x, every
+    gauge_every steps (dump.gauge.lammpstrj), and nothing else."""
+    from seawall.io.dump import LammpsDump
+
+    scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
+        {"output.gauges": [0.6, 1.4], "output.gauge_rate": 100.0})
+    d = derived(scene)
+    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+               variables={**lammps_vars(scene), "run_steps": 3 * d["gauge_every"]}, timeout=120)
+    dump = LammpsDump(tmp_path / "dump.gauge.lammpstrj", dt=d["dt"], columns=("type", "x"))
+    assert dump.n_frames == 4  # steps 0, 1, 2, 3 x gauge_every
+    for fr in dump:
+        x = fr["x"]
+        near = np.minimum(np.abs(x - 0.6), np.abs(x - 1.4))
+        assert np.all(near < d["gauge_halfwidth"]) and np.all(fr["type"] == 1)
+        # every fluid column within the band: (2 x 2 halfwidth / dx) columns x 25 rows
+        assert len(x) >= 0.9 * 2 * (2 * d["gauge_halfwidth"] / scene.resolution.dx) * 25
+    dump.close()

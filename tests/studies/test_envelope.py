@@ -1,0 +1,47 @@
+"""The stability-envelope benchmark's cells are valid scenes and its map draws (no LAMMPS here;
+the guard stops themselves are tested in test_guards.py)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from seawall.studies import envelope as E
+
+
+@pytest.mark.parametrize("parameter", list(E.SWEEPS))
+def test_every_cell_is_a_valid_scene(parameter):
+    for value in E.SWEEPS[parameter]:
+        s = E.cell_scene(parameter, value)
+        assert s.run.ranks == 1 and s.time.t_end == E.T_END
+        assert s.output.snapshot_interval == 0.0 and s.output.restart_interval == 0.0
+        assert s.guard.speed_over_c0 == 0.5  # the default guard, not the paper scene's 1.0
+    s = E.cell_scene(parameter, E.SWEEPS[parameter][-1])
+    expected = {"amplitude_factor": ("paddle", "amplitude", 0.5 * E.SWEEPS[parameter][-1]),
+                "omega": ("paddle", "omega", 15.0), "dx": ("resolution", "dx", 0.1),
+                "cfl": ("time", "cfl", 0.5), "mach": ("fluid", "mach", 0.2)}[parameter]
+    assert getattr(getattr(s, expected[0]), expected[1]) == expected[2]
+
+
+def test_the_map_draws_stable_and_stopped_cells(tmp_path):
+    nan = math.nan
+    cells = [E.Cell("cfl", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, 0.004, 0.03, "", 1.0),
+             E.Cell("cfl", 0.2, "noise", 0.6, nan, nan, nan, nan, nan, nan, nan, "rms", 1.0),
+             E.Cell("cfl", 0.5, "speed", 0.05, nan, nan, nan, nan, nan, nan, nan, "|v| = 90", 1.0),
+             E.Cell("mach", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, 0.004, 0.03, "",
+                    1.0)]
+    png = E.plot_envelope(cells, tmp_path / "map.png", 8.0)
+    assert png.stat().st_size > 5000
+
+
+def test_noise_excess_removes_the_hydrostatic_part():
+    """A still tank's rms(rho/rho0 - 1) is its hydrostatic compression: excess 0."""
+    scene = E.cell_scene("cfl", 0.1)
+    from seawall.run.guards import hydrostatic_noise
+    from seawall.scene import derived
+
+    d = derived(scene)
+    assert hydrostatic_noise(scene) == pytest.approx(scene.fluid.g * d["y_swl"] / d["c0"] ** 2)
+    assert E.noise_excess(scene, hydrostatic_noise(scene)) == pytest.approx(0.0, abs=1e-15)
+    assert E.noise_excess(scene, hydrostatic_noise(scene) + 0.01) == pytest.approx(0.01 / d["mach"])

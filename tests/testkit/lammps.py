@@ -1,0 +1,59 @@
+"""Small helpers for tests that drive LAMMPS in-process through the Python module."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from seawall.run.runtime import open_lammps
+
+
+def new_lammps():
+    return open_lammps(["-log", "none", "-screen", "none", "-nocite"])
+
+
+def box_2d(lmp, xlo: float, xhi: float, ylo: float, yhi: float, ntypes: int) -> None:
+    """A 2D SI box with atom_style sph (atom map on), fixed x/y walls, periodic z."""
+    lmp.commands_string(f"""
+        dimension 2
+        units si
+        atom_style sph
+        atom_modify map array
+        boundary f f p
+        region box block {xlo} {xhi} {ylo} {yhi} -0.1 0.1
+        create_box {ntypes} box
+    """)
+
+
+def positions_by_id(lmp) -> np.ndarray:
+    """Owned atom positions [natoms, 3] sorted by atom id (serial runs)."""
+    ids = np.array(lmp.numpy.extract_atom("id"), copy=True)
+    x = np.array(lmp.numpy.extract_atom("x"), copy=True)
+    return x[np.argsort(ids)]
+
+
+def forces_by_id(lmp) -> np.ndarray:
+    ids = np.array(lmp.numpy.extract_atom("id"), copy=True)
+    f = np.array(lmp.numpy.extract_atom("f"), copy=True)
+    return f[np.argsort(ids)]
+
+
+def sim_time(lmp) -> float:
+    return float(lmp.get_thermo("time"))
+
+
+def lammps_error(setup, *commands: str) -> str:
+    """The message of the error `commands` raise after `setup`, a script or a function of the
+    LAMMPS instance (the calling test fails if none is raised)."""
+    lmp = new_lammps()
+    try:
+        if callable(setup):
+            setup(lmp)
+        else:
+            lmp.commands_string(setup)
+        with pytest.raises(Exception) as info:
+            for c in commands:
+                lmp.command(c)
+        return str(info.value)
+    finally:
+        lmp.close()
