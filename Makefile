@@ -22,7 +22,7 @@ setup: $(STAMP) $(PLUGIN)
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e .
+	$(PY) -m pip install --quiet -e '.[test]'
 	# `source .venv/bin/activate` then gives plain `lmp` / `mpirun` our plugin
 	grep -q LAMMPS_PLUGIN_PATH $(VENV)/bin/activate || printf '\n# seawall: auto-load the LAMMPS plugin\nexport LAMMPS_PLUGIN_PATH=%s\nexport OMP_NUM_THREADS=$${OMP_NUM_THREADS:-1}\n' "$(CURDIR)/lammps_plugins" >> $(VENV)/bin/activate
 	touch $@

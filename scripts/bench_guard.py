@@ -47,7 +47,7 @@ def main() -> None:
             for mode, extra in MODES.items():
                 before = resource.getrusage(resource.RUSAGE_CHILDREN)
                 run = run_lammps(input=wave_input(), cwd=Path(tmp) / f"{r}_{extra.get('guard_every', 0)}",
-                                 np=args.np, variables={**base, **extra})
+                                 ranks=args.np, variables={**base, **extra})
                 after = resource.getrusage(resource.RUSAGE_CHILDREN)
                 cpu[mode].append(after.ru_utime + after.ru_stime
                                  - before.ru_utime - before.ru_stime)

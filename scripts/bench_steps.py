@@ -44,7 +44,7 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for ranks, balance in ((1, 0), (2, 0), (2, 1)):
-            run = run_lammps(input=wave_input(), cwd=Path(tmp) / f"np{ranks}b{balance}", np=ranks,
+            run = run_lammps(input=wave_input(), cwd=Path(tmp) / f"np{ranks}b{balance}", ranks=ranks,
                              variables={**variables, "balance": balance})
             loop, sections = timing(run.log.read_text())
             rows.append((ranks, balance, args.steps / loop, sections))

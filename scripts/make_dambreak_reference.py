@@ -59,7 +59,7 @@ def main() -> None:
     if not args.reuse:
         scene = case_scene("p1", "dambreak_buchner", "ci")
         with tempfile.TemporaryDirectory() as tmp:
-            run = run_scene(scene, Path(tmp) / "run", np=1)
+            run = run_scene(scene, Path(tmp) / "run", ranks=1)
             meta = json.loads((run.run_dir / "run.json").read_text())
             d = meta["derived"]
             reach = 2.0 * d["h"] + d["dx"]

@@ -6,7 +6,7 @@ pressure on vertical structures with the SPH method" (the seed paper).
 The public API (imported on first use, so that ``import seawall`` stays light)::
 
     scene = load_scene("inputs/scenes/seawall_paper.toml")      # a validated, frozen Scene
-    run_scene(scene, "runs/paper", np=2)                         # LAMMPS -> a run directory
+    run_scene(scene, "runs/paper", ranks=2)                         # LAMMPS -> a run directory
     resume_run("runs/paper")                                     # continue a killed run
     reduce_run("runs/paper")                                     # dumps -> results.h5
     res = read_results("runs/paper/results.h5")

@@ -3,16 +3,31 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
-from seawall.errors import MissingFile, SeawallError
+from seawall.errors import InputError, MissingFile, SeawallError
+from seawall.run.budget import Limits
 from seawall.scene import SceneError, load_scene
 from seawall.scene.presets import PRESETS
 
 
+def _load(path: str):
+    """load_scene, with a path that is no scene file refused as input (exit 2)."""
+    p = Path(path)
+    if p.is_dir():
+        raise InputError(f"scene {p} is a folder, not a scene file (TOML)")
+    if not p.is_file():
+        raise MissingFile(f"scene file {p} not found")
+    try:
+        return load_scene(p)
+    except UnicodeDecodeError as err:
+        raise InputError(f"scene {p} is not a text (TOML) file: {err}") from None
+
+
 def _scene_with_overrides(args) -> "object":
-    scene = load_scene(args.scene)
+    scene = _load(args.scene)
     if getattr(args, "preset", None):  # first, so that an explicit --dx still wins
         from seawall.scene.presets import apply_preset
 
@@ -27,19 +42,32 @@ def _scene_with_overrides(args) -> "object":
     return scene.replace(changes) if changes else scene
 
 
+def _say(message: str) -> None:
+    """An error or warning line (the first `seawall: ` line of a failed command)."""
+    print(f"seawall: {message}", file=sys.stderr)
+
+
+def _tell(message: str) -> None:
+    """A progress line of `seawall run`."""
+    print(f"seawall run: {message}", file=sys.stderr)
+
+
 def cmd_run(args) -> int:
     from seawall.run.pipeline import Progress, run_scene
+    from seawall.run.rundir import default_run_dir
 
     if args.resume:
         return _resume(args)
     if not args.scene:
-        print("seawall run: give a scene file, or --resume RUN_DIR", file=sys.stderr)
-        return 2
+        raise InputError("seawall run: give a scene file, or --resume RUN_DIR")
     scene = _scene_with_overrides(args)
-    run_dir = Path(args.out) if args.out else Path("runs") / scene.name
-    print(f"seawall run: {scene.name} -> {run_dir} on {scene.run.ranks} rank(s)", file=sys.stderr)
-    result = run_scene(scene, run_dir, progress=Progress(scene.time.t_end))
-    print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir}", file=sys.stderr)
+    run_dir = Path(args.out) if args.out else default_run_dir(scene.name)
+    _tell(f"run {scene.name} -> {run_dir} on {scene.run.ranks} rank(s)")
+    result = run_scene(scene, run_dir, overwrite=args.overwrite,
+                       oversubscribe=args.oversubscribe,
+                       limits=Limits(max_particles=args.max_particles), log=_tell,
+                       progress=Progress(scene.time.t_end))
+    _tell(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir}")
     return _after_run(args, run_dir)
 
 
@@ -53,36 +81,36 @@ def _after_run(args, run_dir: Path) -> int:
 
 
 def _resume(args) -> int:
-    import json
-
     from seawall.run.pipeline import Progress, resume_run
+    from seawall.run.rundir import RunDir
 
     clash = [flag for flag, v in (("SCENE", args.scene), ("--dx", args.dx), ("--t-end", args.t_end),
                                   ("--out", args.out), ("--preset", args.preset)) if v is not None]
+    if args.overwrite:
+        clash.append("--overwrite")
     if clash:
-        print(f"seawall run --resume: {', '.join(clash)} cannot be changed on a resume (it "
-              "continues the run as run.json describes it)", file=sys.stderr)
-        return 2
-    run_dir = Path(args.resume)
-    meta_path = run_dir / "run.json"
-    t_end = json.loads(meta_path.read_text())["scene"]["time"]["t_end"] if meta_path.is_file() \
-        else float("nan")
-    print(f"seawall run: resuming {run_dir}", file=sys.stderr)
-    result = resume_run(run_dir, np=args.np, progress=Progress(t_end))
-    resumed = json.loads(meta_path.read_text())["resumes"][-1]
-    print(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {run_dir} (resumed at step "
-          f"{resumed['step']}, t = {resumed['time']:.6g} s, from {resumed['restart']})",
-          file=sys.stderr)
-    return _after_run(args, run_dir)
+        raise InputError(f"seawall run --resume: {', '.join(clash)} cannot be changed on a "
+                         f"resume (it continues the run as run.json describes it)")
+    rd = RunDir(args.resume)
+    t_end = rd.read_meta().t_end if rd.run_json.is_file() else float("nan")
+    _tell(f"resuming {rd.path}")
+    result = resume_run(rd.path, ranks=args.np, oversubscribe=args.oversubscribe,
+                        progress=Progress(t_end))
+    resumed = rd.read_meta().resumes[-1]
+    _tell(f"LAMMPS finished in {result.lammps.wall_time:.1f} s: {rd.path} (resumed at step "
+         f"{resumed['step']}, t = {resumed['time']:.6g} s, from {resumed['restart']})")
+    return _after_run(args, rd.path)
 
 
 def cmd_prepare(args) -> int:
-    from seawall.run.pipeline import write_run_json
+    from seawall.run.pipeline import run_metadata
+    from seawall.run.rundir import RunDir, default_run_dir
 
     scene = _scene_with_overrides(args)
-    run_dir = Path(args.out) if args.out else Path("runs") / scene.name
-    run_dir.mkdir(parents=True, exist_ok=True)
-    print(write_run_json(scene, run_dir))
+    rd = RunDir(Path(args.out) if args.out else default_run_dir(scene.name))
+    with rd.lock():
+        rd.claim(scene, overwrite=args.overwrite)
+        print(rd.write_meta(run_metadata(scene)))
     return 0
 
 
@@ -215,7 +243,16 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--preset", choices=tuple(PRESETS),
                      help="resolution and scheme from the trade study (seawall.scene.presets; "
                      "results/tradeoff.md): dx = geometry.ds / (H/dx), h/dx, kernel, CFL, Mach")
-    run.add_argument("--out", help="run directory (default runs/<scene name>)")
+    run.add_argument("--out", help="run directory (default runs/<scene name>): new, empty, or "
+                     "a run of the same scene (its run files are cleared)")
+    run.add_argument("--overwrite", action="store_true",
+                     help="--out may hold a run of another scene: clear that run's files "
+                     "(never anything else)")
+    run.add_argument("--oversubscribe", action="store_true",
+                     help="allow more MPI ranks than this machine's cores, and skip the "
+                     "memory check (a hostfile or batch system places the ranks elsewhere)")
+    run.add_argument("--max-particles", type=int, default=Limits().max_particles,
+                     metavar="N", help="refuse a run of more particles (default %(default)s)")
     run.add_argument("--reduce", action="store_true", help="reduce the dumps after the run")
     run.add_argument("--plot", action="store_true", help="reduce and plot after the run")
     run.set_defaults(func=cmd_run)
@@ -229,6 +266,8 @@ def build_parser() -> argparse.ArgumentParser:
     prep = sub.add_parser("prepare", help="write run.json for a run started by other means (srun)")
     scene_options(prep)
     prep.add_argument("--out", help="run directory (default runs/<scene name>)")
+    prep.add_argument("--overwrite", action="store_true",
+                      help="--out may hold a run of another scene: clear that run's files")
     prep.set_defaults(func=cmd_prepare)
 
     var = sub.add_parser("vars", help="print the scene as `-var NAME VALUE` for lmp -in inputs/wave.in")
@@ -293,16 +332,28 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The `seawall` command; returns its exit code (seawall.errors.EXIT_CODES: 0 done,
+    1 a bug, 130 interrupted).  No traceback reaches the user unless SEAWALL_TRACEBACK=1."""
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except SeawallError as err:  # every code in seawall.errors.EXIT_CODES
+    except SeawallError as err:
         prefix = "invalid scene:\n" if isinstance(err, SceneError) else ""
-        print(f"seawall: {prefix}{err}", file=sys.stderr)
+        _say(f"{prefix}{err}")
         return err.exit_code
-    except FileNotFoundError as err:
-        print(f"seawall: {err}", file=sys.stderr)
+    except OSError as err:  # a file that is not there, or cannot be read or written
+        _say(str(err))
         return MissingFile.exit_code
+    except KeyboardInterrupt:
+        _say("interrupted: what was written stays (a run continues with `seawall run --resume "
+             "RUN_DIR`)")
+        return 130
+    except Exception as err:  # a bug: one line, the traceback on request
+        if os.environ.get("SEAWALL_TRACEBACK"):
+            raise
+        _say(f"internal error: {type(err).__name__}: {err} (a bug in seawall: please report "
+             f"it with the command; SEAWALL_TRACEBACK=1 shows the traceback)")
+        return 1
 
 
 if __name__ == "__main__":

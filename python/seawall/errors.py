@@ -29,7 +29,8 @@ class RunFailed(SeawallError, RuntimeError):
 
 
 class MissingFile(SeawallError, FileNotFoundError):
-    """A file the command needs is not there."""
+    """A file the command needs is not there (exit code 4 also covers any file that cannot
+    be read or written: an OSError)."""
 
     exit_code = 4
 

@@ -23,7 +23,7 @@ COLUMNS = ("id", "type", "x", "y", "z", "c_rho")
 @pytest.fixture(scope="module", params=[1, 2], ids=["1rank", "2ranks"])
 def dumps(request, tmp_path_factory):
     cwd = tmp_path_factory.mktemp(f"bin{request.param}")
-    run_lammps(input=INPUT, cwd=cwd, np=request.param, timeout=120)
+    run_lammps(input=INPUT, cwd=cwd, ranks=request.param, timeout=120)
     return request.param, cwd / "d.bin", cwd / "d.lammpstrj"
 
 
@@ -111,7 +111,7 @@ def test_a_run_with_the_binary_wall_dump_reduces_like_the_text_run(tmp_path):
     out = {}
     for fmt in ("text", "binary"):
         run_dir = tmp_path / fmt
-        run_scene(base.replace({"output.wall_dump": fmt}), run_dir, np=1, timeout=300)
+        run_scene(base.replace({"output.wall_dump": fmt}), run_dir, ranks=1, timeout=300)
         names = {p.name for p in run_dir.glob("dump.wall.*")}
         assert names == {"dump.wall.bin" if fmt == "binary" else "dump.wall.lammpstrj"}
         out[fmt] = read_results(reduce_run(run_dir))

@@ -18,8 +18,10 @@ from seawall.io.results import read_results
 from seawall.reduce.reduction import reduce_run
 from seawall.run.guards import GuardError
 from seawall.run.pipeline import run_scene
+from seawall.run.resume import trim_dump
 from seawall.scene import load_scene
 from testkit import SCENES
+from testkit.dumps import write_run_dir
 
 SMALL = SCENES / "seawall_small.toml"
 WALL, SNAP = "dump.wall.lammpstrj", "dump.snap.lammpstrj"
@@ -154,3 +156,53 @@ def test_cli_reduce_names_file_and_frame(damaged, capsys):
     err = capsys.readouterr().err
     assert f"{damaged / WALL}: frame 5" in err and "malformed frame header" in err
     assert "frames before it are reduced and saved in" in err
+
+
+def _damage_header(path: Path, frame: int, old: bytes, new: bytes) -> None:
+    data = path.read_bytes()
+    start = frame_starts(path)[frame]
+    end = data.index(b"ITEM: ATOMS", start) + len(b"ITEM: ATOMS ") + 200
+    head = data[start:end]
+    assert old in head
+    path.write_bytes(data[:start] + head.replace(old, new, 1) + data[end:])
+
+
+@pytest.mark.parametrize("digit", [b"0", b"1"])
+def test_a_step_that_does_not_increase_is_named_exit_6(tmp_path, capsys, digit):
+    """One damaged digit in frame 5's step number (250 -> 050 or 150): the steps go back; the
+    reducer names the frame, saves the frames before it and exits 6."""
+    write_run_dir(tmp_path, n_frames=9)
+    wall = tmp_path / "dump.wall.lammpstrj"
+    _damage_header(wall, 5, b"TIMESTEP\n250\n", b"TIMESTEP\n" + digit + b"50\n")
+    with pytest.raises(DumpCorruptError, match=r"frame 5 .*does not follow the step 200 of "
+                                               r"frame 4 \(steps must increase\)"):
+        LammpsDump(wall)
+    assert main(["reduce", str(tmp_path)]) == 6
+    err = capsys.readouterr().err
+    assert "dump.wall.lammpstrj: frame 5" in err and "the 5 frames before it are reduced" in err
+    res = read_results(tmp_path / "results.h5")
+    assert res["wall/time"].size == 5 and np.all(np.diff(res["wall/time"]) > 0)
+
+
+def test_a_damaged_atoms_line_is_a_damaged_file_for_reduce_plot_and_resume(tmp_path, capsys):
+    write_run_dir(tmp_path, n_frames=6)
+    wall = tmp_path / "dump.wall.lammpstrj"
+    _damage_header(wall, 0, b"ITEM: ATOMS id type x", b"ITEM: ATOMS id tXpe x")
+    for command in (["reduce", str(tmp_path)], ["plot", str(tmp_path)]):
+        assert main(command) == 6, command
+        err = capsys.readouterr().err
+        assert "frame 0" in err and "lacks the columns ['type']" in err
+    # a later frame's ATOMS line damaged: its columns differ from the first frame's
+    write_run_dir(tmp_path / "b", n_frames=6)
+    wall = tmp_path / "b" / "dump.wall.lammpstrj"
+    _damage_header(wall, 3, b"ITEM: ATOMS id type x y", b"ITEM: ATOMS id type x yy")
+    assert main(["reduce", str(tmp_path / "b")]) == 6
+    assert "frame 3" in capsys.readouterr().err
+
+
+def test_resume_refuses_a_dump_whose_steps_go_back(tmp_path):
+    write_run_dir(tmp_path, n_frames=6)
+    wall = tmp_path / "dump.wall.lammpstrj"
+    _damage_header(wall, 4, b"TIMESTEP\n200\n", b"TIMESTEP\n100\n")
+    with pytest.raises(DumpCorruptError, match="frame 4"):
+        trim_dump(wall, 150)

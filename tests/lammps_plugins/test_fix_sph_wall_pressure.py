@@ -188,7 +188,7 @@ def test_paddle_tank_with_wall_layers_agrees_on_1_and_2_ranks(tmp_path):
     ends = {}
     for np_ in (1, 2):
         cwd = tmp_path / f"np{np_}"
-        run_lammps(input=wave_input(), cwd=cwd, np=np_, variables=variables, timeout=300)
+        run_lammps(input=wave_input(), cwd=cwd, ranks=np_, variables=variables, timeout=300)
         snaps = read_snaps(cwd / "dump.snap.lammpstrj")
         start, end = snaps[0], snaps[200]
         assert np.array_equal(start[:, 0], end[:, 0])

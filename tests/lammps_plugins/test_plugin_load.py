@@ -43,7 +43,7 @@ def test_auto_load_from_plugin_path():
 
 
 def test_plugin_demo_runs_to_completion_on_2_ranks_without_lost_atoms(tmp_path):
-    run = run_lammps(input=DEMO, cwd=tmp_path, np=2, timeout=300)
+    run = run_lammps(input=DEMO, cwd=tmp_path, ranks=2, timeout=300)
     log = run.log.read_text()
     assert "ERROR" not in log and "WARNING: Lost" not in log
     (thermo,) = parse_thermo(log)

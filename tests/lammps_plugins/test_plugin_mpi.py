@@ -24,7 +24,7 @@ def run_pair(tmp_path: Path, script: Path, variables: dict, split_var: str | Non
     for np_ in (1, 2):
         cwd = tmp_path / f"np{np_}"
         extra = {split_var: int(np_ > 1)} if split_var else {}
-        run_lammps(input=script, cwd=cwd, np=np_, variables={**variables, **extra}, timeout=300)
+        run_lammps(input=script, cwd=cwd, ranks=np_, variables={**variables, **extra}, timeout=300)
         start, end = read_dump(cwd / "start.dump"), read_dump(cwd / "end.dump")
         order = np.lexsort((start[:, 2], start[:, 3]))
         out[np_] = (start[order], end[order])

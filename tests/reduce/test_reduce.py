@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seawall.io.dump import LammpsDump
+from seawall.io.dump import DumpCorruptError, LammpsDump
 from seawall.io.paddle import read_paddle
 from seawall.reduce.reduction import reduce_run
 from seawall.reduce.surface import body_top, free_surface, paddle_gap
@@ -569,5 +569,5 @@ def test_lammps_header_variants(tmp_path):
     f0 = r[0]
     np.testing.assert_allclose(f0["c_rho"], [1001.26607, 1001.2639])
     np.testing.assert_allclose(f0["y"], [1.08512492, 1.09012492])
-    with pytest.raises(ValueError, match="lacks columns"):
+    with pytest.raises(DumpCorruptError, match=r"lacks the columns \[.c_p.\]"):
         LammpsDump(tmp_path / "d.lammpstrj", columns=("x", "c_p"))

@@ -37,7 +37,7 @@ def order(p: np.ndarray) -> np.ndarray:
 def test_lammps_wall_layers_are_exactly_the_python_geometry(tmp_path, scene_name, dx):
     scene = load_scene(SCENES / f"{scene_name}.toml").replace(
         {"resolution.dx": dx, "walls.treatment": "lj+adami"})
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1, timeout=300,
+    run_lammps(input=wave_input(), cwd=tmp_path, ranks=1, timeout=300,
                variables={**lammps_vars(scene), "run_steps": 0, "snap_every": 1})
     snap = read_snapshot_step0(tmp_path / "dump.snap.lammpstrj")
     bound = geometry.boundary_particles(scene)
@@ -61,7 +61,7 @@ def test_lammps_wall_layers_are_exactly_the_python_geometry(tmp_path, scene_name
 def test_default_treatment_emits_no_wall_layers(tmp_path, tank_scene):
     assert tank_scene.walls.treatment == "lj" and lammps_vars(tank_scene)["adami"] == "0"
     scene = tank_scene.replace({"resolution.dx": 0.05})
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1, timeout=300,
+    run_lammps(input=wave_input(), cwd=tmp_path, ranks=1, timeout=300,
                variables={**lammps_vars(scene), "run_steps": 0})
     executed = [line.strip() for line in (tmp_path / "log.lammps").read_text().splitlines()]
     assert "create_box 3 box" in executed

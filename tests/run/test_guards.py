@@ -237,7 +237,7 @@ def test_came_over_bits_survive_a_restart(tmp_path):
 def test_came_over_bits_move_with_their_atom_between_ranks(tmp_path):
     for ranks in (1, 2):
         run = run_lammps(input=INPUTS / "guard_over_mpi.in",
-                         cwd=tmp_path / f"np{ranks}", np=ranks, timeout=120)
+                         cwd=tmp_path / f"np{ranks}", ranks=ranks, timeout=120)
         log = (tmp_path / f"np{ranks}" / "log.lammps").read_text()
         assert re.search(r"^SEAWALL_OVER 1 1$", log, re.M), (ranks, log[-2000:])
         assert "1 atoms behind the paddle came over its top" in log
@@ -371,7 +371,7 @@ def test_one_and_two_ranks_stop_with_the_same_line(tmp_path):
     for ranks in (1, 2):
         script.write_text(MPI_INPUT if ranks == 2 else MPI_INPUT.replace("processors 2 1 1", ""))
         with pytest.raises(LammpsError) as info:
-            run_lammps(input=script, cwd=tmp_path / f"np{ranks}", np=ranks, timeout=120)
+            run_lammps(input=script, cwd=tmp_path / f"np{ranks}", ranks=ranks, timeout=120)
         stop = parse_guard(info.value.log_tail)
         assert stop is not None, info.value.log_tail
         lines[ranks] = stop.line
@@ -391,7 +391,7 @@ def read_resolved(path: Path) -> dict[str, str]:
 
 def test_wave_in_gives_the_guard_the_bounds_of_guard_settings(tmp_path):
     scene = load_scene(SCENES / "seawall_small.toml")
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+    run_lammps(input=wave_input(), cwd=tmp_path, ranks=1,
                variables={**lammps_vars(scene), "run_steps": 10}, timeout=120)
     resolved = read_resolved(tmp_path / "resolved.vars")
     expected = guard_settings(scene)

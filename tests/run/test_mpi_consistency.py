@@ -22,7 +22,7 @@ def reduced(tmp_path_factory):
     scene = load_scene(SMALL).replace({"time.t_end": 1.0})
     out = {}
     for ranks in (1, 2):
-        run = run_scene(scene, tmp_path_factory.mktemp(f"np{ranks}"), np=ranks, timeout=300)
+        run = run_scene(scene, tmp_path_factory.mktemp(f"np{ranks}"), ranks=ranks, timeout=300)
         out[ranks] = (run.run_dir, read_results(reduce_run(run.run_dir)))
     return out
 

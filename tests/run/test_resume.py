@@ -21,9 +21,10 @@ from seawall.io.paddle import read_paddle
 from seawall.io.results import read_results
 from seawall.reduce.reduction import reduce_run
 from seawall.run.lammps import lammps_command, parse_thermo
-from seawall.run.pipeline import run_scene, wave_input, write_run_json
+from seawall.run.pipeline import copy_inputs, run_scene, wave_input, write_run_json
 from seawall.run.resume import (ResumeError, newest_restart, prepare_resume, probe_restart,
                                 trim_dump, trim_paddle)
+from seawall.run.rundir import RunDir
 from seawall.run.runtime import lammps_env
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import derived, load_scene
@@ -36,7 +37,8 @@ T_END, RESTART_DT, T_KILL = 1.5, 0.25, 0.9  # s: killed at 60 %, restarts at 0.2
 
 def small_scene():
     return load_scene(SMALL).replace({"time.t_end": T_END, "output.restart_interval": RESTART_DT,
-                                      "output.snapshot_interval": 0.25, "run.ranks": 1})
+                                      "output.snapshot_interval": 0.25, "run.ranks": 1,
+                                      "output.gauges": [1.0], "output.gauge_rate": 40.0})
 
 
 def start_and_kill(scene, run_dir: Path, t_kill: float) -> float:
@@ -44,8 +46,8 @@ def start_and_kill(scene, run_dir: Path, t_kill: float) -> float:
     group: mpirun/lmp and its children) once log.lammps shows t >= t_kill. Returns that t."""
     run_dir.mkdir(parents=True)
     write_run_json(scene, run_dir)
-    shutil.copyfile(wave_input(), run_dir / "wave.in")
-    cmd = lammps_command(input=(run_dir / "wave.in").resolve(), np=scene.run.ranks,
+    copy_inputs(RunDir(run_dir))
+    cmd = lammps_command(input=(run_dir / "wave.in").resolve(), ranks=scene.run.ranks,
                          variables=lammps_vars(scene))
     with open(run_dir / "lammps.out", "w") as out:
         proc = subprocess.Popen(cmd, cwd=run_dir, env=lammps_env(), stdout=out,
@@ -94,7 +96,7 @@ def test_the_kill_hit_mid_run_and_the_resume_used_the_newest_restart(runs):
 
 def test_frames_neither_missing_nor_twice(runs):
     _, whole, killed, _ = runs
-    for name in ("dump.wall.lammpstrj", "dump.snap.lammpstrj"):
+    for name in ("dump.wall.lammpstrj", "dump.snap.lammpstrj", "dump.gauge.lammpstrj"):
         a, b = LammpsDump(whole / name), LammpsDump(killed / name)
         assert not b.truncated
         np.testing.assert_array_equal(b.steps, a.steps)
@@ -175,7 +177,7 @@ def two_restarts(tmp_path_factory):
     scene = load_scene(SMALL)
     run_dir = tmp_path_factory.mktemp("restarts")
     from seawall.run.lammps import run_lammps
-    run_lammps(input=wave_input(), cwd=run_dir, np=1, timeout=120,
+    run_lammps(input=wave_input(), cwd=run_dir, ranks=1, timeout=120,
                variables={**lammps_vars(scene), "restart_every": 100, "run_steps": 200})
     return run_dir
 
@@ -204,3 +206,40 @@ def test_nothing_to_resume_is_a_clear_error(tmp_path, capsys):
     assert main(["run", "--resume", str(tmp_path)]) == 5
     assert "no complete restart file: there is none" in capsys.readouterr().err
     assert main(["run", str(SMALL), "--resume", str(tmp_path)]) == 2
+
+
+def test_gauges_of_the_resumed_run_equal_the_uninterrupted_run(runs):
+    _, whole, killed, _ = runs
+    a, b = read_results(reduce_run(whole)), read_results(reduce_run(killed))
+    np.testing.assert_array_equal(b["gauges/time"], a["gauges/time"])
+    assert np.all(np.diff(b["gauges/time"]) > 0)
+    np.testing.assert_allclose(b["gauges/eta"], a["gauges/eta"], atol=1e-3, equal_nan=True)
+
+
+def test_a_finished_run_is_not_started_again(runs, capsys):
+    _, whole, killed, _ = runs
+    for run_dir in (whole, killed):  # marked finished in run.json, run or resumed
+        log = (run_dir / "log.lammps").stat().st_mtime_ns
+        assert main(["run", "--resume", str(run_dir)]) == 5
+        assert "nothing to resume" in capsys.readouterr().err
+        assert (run_dir / "log.lammps").stat().st_mtime_ns == log
+
+
+def test_a_finished_run_without_the_mark_is_known_by_its_log(runs, tmp_path, capsys):
+    """A run started by other means (seawall prepare + srun) has no mark: its log's last
+    thermo step is the scene's last step."""
+    _, whole, _, _ = runs
+    copy = tmp_path / "copy"
+    shutil.copytree(whole, copy)
+    meta = json.loads((copy / "run.json").read_text())
+    meta.pop("finished")
+    (copy / "run.json").write_text(json.dumps(meta))
+    assert main(["run", "--resume", str(copy)]) == 5
+    assert "finished its run" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("ranks", ["0", "-2", "100000"])
+def test_resume_checks_the_ranks_like_run(runs, ranks, capsys):
+    _, _, killed, _ = runs
+    assert main(["run", "--resume", str(killed), "--np", ranks]) == 2
+    assert "MPI ranks" in capsys.readouterr().err

@@ -28,8 +28,8 @@ def two_runs(tmp_path_factory):
     scene = load_scene(SCENES / "seawall_paper.toml").replace({"resolution.dx": HAND_DX})
     hand = tmp_path_factory.mktemp("hand")
     piped = tmp_path_factory.mktemp("python")
-    run_lammps(input=wave_input(), cwd=hand, np=1, variables={"run_steps": 50}, timeout=300)
-    run_lammps(input=wave_input(), cwd=piped, np=1,
+    run_lammps(input=wave_input(), cwd=hand, ranks=1, variables={"run_steps": 50}, timeout=300)
+    run_lammps(input=wave_input(), cwd=piped, ranks=1,
                variables={**lammps_vars(scene), "run_steps": 50}, timeout=300)
     return scene, hand, piped
 
@@ -96,7 +96,7 @@ def test_scene_without_paddle_or_snapshots_emits_no_such_commands(tmp_path):
     """Model only what the scene requires: the tank has no paddle and asks for no snapshots."""
     scene = load_scene(SCENES / "tank_hydrostatic.toml")
     assert lammps_vars(scene)["paddle"] == "0" and lammps_vars(scene)["snap_every"] == "0"
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+    run_lammps(input=wave_input(), cwd=tmp_path, ranks=1,
                variables={**lammps_vars(scene), "run_steps": 5}, timeout=120)
     executed = (tmp_path / "log.lammps").read_text().splitlines()
     assert not [line for line in executed if line.startswith(("fix pad ", "fix padout "))]
@@ -117,7 +117,7 @@ def test_cubic_kernel_scene_runs_the_cubic_pair_style(tmp_path, treatment):
     scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
         {"resolution.kernel": "cubic", "walls.treatment": treatment})
     assert lammps_vars(scene)["pairsph"] == "sph/taitwater/cubic"
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+    run_lammps(input=wave_input(), cwd=tmp_path, ranks=1,
                variables={**lammps_vars(scene), "run_steps": 300}, timeout=300)
     executed = (tmp_path / "log.lammps").read_text().splitlines()
     assert "pair_style   hybrid sph/taitwater/cubic zero" in "\n".join(executed)
@@ -138,7 +138,7 @@ def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
     scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
         {"output.gauges": [0.6, 1.4], "output.gauge_rate": 100.0})
     d = derived(scene)
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
+    run_lammps(input=wave_input(), cwd=tmp_path, ranks=1,
                variables={**lammps_vars(scene), "run_steps": 3 * d["gauge_every"]}, timeout=120)
     dump = LammpsDump(tmp_path / "dump.gauge.lammpstrj", dt=d["dt"], columns=("type", "x"))
     assert dump.n_frames == 4  # steps 0, 1, 2, 3 x gauge_every

@@ -31,7 +31,7 @@ MEAN_TOL, MAX_TOL = 0.005, 0.02
 def reduced(tmp_path_factory):
     scene = load_scene(ROOT / "inputs" / "scenes" / REFERENCE["scene"])
     scene = scene.replace({"time.t_end": REFERENCE["t_end"]})
-    run = run_scene(scene, tmp_path_factory.mktemp("small"), np=1)
+    run = run_scene(scene, tmp_path_factory.mktemp("small"), ranks=1)
     return run.run_dir, reduce_run(run.run_dir)
 
 

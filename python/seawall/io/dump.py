@@ -399,6 +399,7 @@ class LammpsDump:
                 buf += chunk
             file_end = base + len(buf)
         self._lines_checked = stop
+        corrupt = self._disorder(recs, corrupt)
         starts = [r[0] for r in recs]
         self._store_index(recs, starts[1:] + [file_end])
         if corrupt is not None:
@@ -409,11 +410,29 @@ class LammpsDump:
                            f"{self.n_atoms[k]} atom lines at the end of the file and was dropped")
             self.keep_frames(k)
 
+    def _disorder(self, recs, corrupt):
+        """The first damaged frame: `corrupt` (frame, reason, step, byte) or an earlier frame
+        whose step does not follow its predecessor's (a damaged digit, frames repeated by a
+        resume that did not cut the file back) or whose ATOMS columns differ from the first
+        frame's (a damaged header line).  on_corrupt="raise" raises it."""
+        for k in range(1, len(recs) if corrupt is None else min(corrupt[0], len(recs))):
+            step, prev = recs[k][2], recs[k - 1][2]
+            if step <= prev:
+                reason = (f"its step {step} does not follow the step {prev} of frame {k - 1} "
+                          f"(steps must increase)")
+            elif recs[k][6] != recs[0][6]:
+                reason = (f"its ATOMS columns {' '.join(recs[k][6])} differ from the first "
+                          f"frame's {' '.join(recs[0][6])}")
+            else:
+                continue
+            if self.on_corrupt == "raise":
+                raise DumpCorruptError(self.filename, k, reason, step=step, byte=recs[k][0])
+            return (k, reason, step, recs[k][0])
+        return corrupt
+
     def _store_index(self, recs, ends, chunks=()):
         """The index arrays from recs = [(frame start, atom data start, step, natoms, box lo,
         box hi, columns)] and each frame's end byte."""
-        if recs and len({r[6] for r in recs}) != 1:
-            raise ValueError(f"{self.filename}: the ATOMS columns change between frames")
         self.file_columns = recs[0][6] if recs else ()
         self._offsets = np.array([r[0] for r in recs], dtype=np.int64)
         self._atoms_offsets = np.array([r[1] for r in recs], dtype=np.int64)
@@ -481,6 +500,7 @@ class LammpsDump:
                 chunks.append(parts)
                 ends.append(at)
                 pos = at
+        corrupt = self._disorder(recs, corrupt)
         if corrupt is not None and self.on_corrupt == "raise":
             k, reason, step, byte = corrupt
             raise DumpCorruptError(self.filename, k, reason, step=step, byte=byte)
@@ -525,8 +545,10 @@ class LammpsDump:
         columns = tuple(columns)
         missing = [c for c in columns if c not in self.file_columns]
         if missing and len(self):
-            raise ValueError(f"{self.filename}: dump lacks columns {missing}; it has "
-                             f"{list(self.file_columns)}")
+            raise DumpCorruptError(self.filename, 0, f"its ATOMS line lacks the columns "
+                                   f"{missing} (it has {list(self.file_columns)}): a damaged "
+                                   f"header, or not a dump of this run",
+                                   step=int(self.steps[0]), byte=int(self._offsets[0]))
         self.columns = columns
         self._usecols = tuple(self.file_columns.index(c) for c in columns) if len(self) else ()
 

@@ -7,6 +7,7 @@ failure.
 
 from __future__ import annotations
 
+import signal
 import subprocess
 import time
 from collections.abc import Callable, Mapping
@@ -14,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from seawall.errors import RunFailed
+from seawall.run.rundir import WAVE_IN, WAVE_PARTS
 from seawall.run.runtime import executable, lammps_env
 
 LOG_TAIL_LINES = 40
@@ -50,32 +52,54 @@ def tail(path: Path, lines: int = LOG_TAIL_LINES) -> str:
     return "\n".join(text.splitlines()[-lines:])
 
 
-def lammps_command(*, input: Path, np: int = 1, variables: Mapping[str, object] | None = None,
-                   log: str = "log.lammps", screen: bool = True) -> list[str]:
-    """The argv of one LAMMPS run (mpirun only when np > 1)."""
-    cmd = [executable("mpirun"), "-np", str(np)] if np > 1 else []
+def lammps_command(*, input: Path, ranks: int = 1,
+                   variables: Mapping[str, object] | None = None, log: str = "log.lammps",
+                   screen: bool = True) -> list[str]:
+    """The argv of one LAMMPS run (mpirun only when ranks > 1).
+
+    An input with include parts beside it (wave.in and its wave/ folder) is told where they
+    are (``-var wavedir``, absolute), so that it runs from any working directory."""
+    cmd = [executable("mpirun"), "-np", str(ranks)] if ranks > 1 else []
     cmd += [executable("lmp"), "-in", str(input), "-log", log, "-nocite"]
     if not screen:
         cmd += ["-screen", "none"]
-    for name, value in (variables or {}).items():
+    variables = dict(variables or {})
+    parts = Path(input).resolve().parent / WAVE_PARTS
+    if parts.is_dir() and Path(input).name == WAVE_IN:
+        variables.setdefault("wavedir", str(parts))
+    for name, value in variables.items():
         cmd += ["-var", str(name), str(value)]
     return cmd
 
 
-def run_lammps(*, input: Path | str, cwd: Path | str, np: int = 1,
+def exit_reason(returncode: int) -> str:
+    """What a LAMMPS exit code means: 'exited with code N', or the signal that killed it
+    (a negative code from Python, 128 + N from a shell, 256 - N from MPICH's mpirun)."""
+    for number in (-returncode, returncode - 128, 256 - returncode):
+        if 0 < number < 65 and (returncode < 0 or returncode > 128):
+            try:
+                name = signal.Signals(number).name
+            except ValueError:
+                continue
+            return f"was killed by signal {number} ({name}; exit code {returncode})"
+    return f"exited with code {returncode}"
+
+
+def run_lammps(*, input: Path | str, cwd: Path | str, ranks: int = 1,
                variables: Mapping[str, object] | None = None, log: str = "log.lammps",
                timeout: float | None = None, on_line: Callable[[str], None] | None = None,
                stdout_file: str | None = "lammps.out") -> LammpsRun:
-    """Run `lmp -in input` in `cwd` on `np` MPI ranks with `-var` overrides.
+    """Run `lmp -in input` in `cwd` on `ranks` MPI ranks with `-var` overrides.
 
     Screen output goes to `cwd/stdout_file` and, line by line, to `on_line` (for progress).
     Raises LammpsError with the tail of the log if LAMMPS exits non-zero or times out.
     """
     cwd = Path(cwd)
     cwd.mkdir(parents=True, exist_ok=True)
-    cmd = lammps_command(input=Path(input).resolve(), np=np, variables=variables, log=log)
+    cmd = lammps_command(input=Path(input).resolve(), ranks=ranks, variables=variables, log=log)
     start = time.perf_counter()
-    out = open(cwd / stdout_file, "w") if stdout_file else None
+    # line-buffered: after a kill the screen copy ends where LAMMPS' log does
+    out = open(cwd / stdout_file, "w", buffering=1) if stdout_file else None
     try:
         with subprocess.Popen(cmd, cwd=cwd, env=lammps_env(), stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, text=True, bufsize=1) as proc:
@@ -97,7 +121,7 @@ def run_lammps(*, input: Path | str, cwd: Path | str, np: int = 1,
     if returncode != 0 or (timeout is not None and elapsed > timeout):
         log_tail = tail(cwd / log) or (tail(cwd / stdout_file) if stdout_file else "")
         reason = "timed out" if returncode != 0 and timeout is not None and elapsed > timeout else \
-            f"exited with code {returncode}"
+            exit_reason(returncode)
         raise LammpsError(f"LAMMPS {reason} in {cwd}\ncommand: {' '.join(cmd)}\n"
                           f"--- last lines of {log} ---\n{log_tail}",
                           returncode=returncode, log_tail=log_tail, command=cmd)

@@ -5,6 +5,7 @@ The run directory's files are named in seawall.run.rundir.
 
 from __future__ import annotations
 
+import dataclasses
 import shutil
 import sys
 import time
@@ -12,11 +13,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from seawall.run.budget import Budget, Limits, check, check_ranks, estimate
 from seawall.run.guards import explain, guard_settings
 from seawall.run.lammps import LammpsError, LammpsRun, run_lammps, tail
 from seawall.run.provenance import versions
-from seawall.run.resume import ResumeError, prepare_resume
-from seawall.run.rundir import RunDir
+from seawall.run.resume import ResumeError, check_resumable, mark_finished, prepare_resume
+from seawall.run.rundir import RUN_FORMAT, WAVE_PARTS, RunDir
 from seawall.run.runtime import repo_root
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import Scene, derived, geometry, paddle_motion
@@ -38,8 +40,8 @@ def run_metadata(scene: Scene) -> dict:
     A, omega = paddle_motion(scene)  # as given, or from the target waves (Biesel)
     d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=A,
                                               lam=p.lam, omega=omega, t_start=p.t_start)
-    return {"scene": scene.to_dict(), "derived": d, "lammps_vars": lammps_vars(scene),
-            "versions": versions()}
+    return {"format": RUN_FORMAT, "scene": scene.to_dict(), "derived": d,
+            "lammps_vars": lammps_vars(scene), "versions": versions()}
 
 
 def write_run_json(scene: Scene, run_dir: Path) -> Path:
@@ -91,62 +93,99 @@ class Progress:
 class RunResult:
     run_dir: Path
     lammps: LammpsRun
+    budget: Budget | None = None
 
 
-def run_scene(scene: Scene, run_dir: Path | str, *, np: int | None = None,
+def copy_inputs(run_dir: RunDir) -> None:
+    """Copy inputs/wave.in and its include parts (inputs/wave/*.in) into the run directory
+    (as wave.in and wave/; seawall.run.lammps points the copy at its parts).
+
+    LAMMPS reads its input lazily, line by line: a private copy means that editing inputs/
+    during a long run cannot derail it, and the run keeps its exact input."""
+    shutil.copyfile(wave_input(), run_dir.wave_in)
+    parts = wave_input().parent / WAVE_PARTS
+    if parts.is_dir():
+        (run_dir / WAVE_PARTS).mkdir(exist_ok=True)
+        for part in sorted(parts.glob("*.in")):
+            shutil.copyfile(part, run_dir / WAVE_PARTS / part.name)
+
+
+def run_scene(scene: Scene, run_dir: Path | str, *, ranks: int | None = None,
+              overwrite: bool = False, oversubscribe: bool = False, limits: Limits = Limits(),
+              log: Callable[[str], None] | None = None,
               progress: Callable[[str], None] | None = None,
               timeout: float | None = None) -> RunResult:
-    """Run a (validated) scene with inputs/wave.in in `run_dir` on `np` ranks (default scene's).
+    """Run a (validated) scene with inputs/wave.in in `run_dir` on `ranks` MPI ranks (default
+    the scene's run.ranks).
+
+    Before anything is written, the ranks are checked against this machine's cores
+    (run.budget.check_ranks; `oversubscribe` lifts the bound and the memory check) and the
+    run's cost against `limits` (run.budget.check; the estimate goes to `log`); `run_dir`
+    must be new, empty or a run directory of the same scene, or of any scene with
+    `overwrite`, whose run files are then cleared (RunDir.claim); a lock keeps a second
+    run out while this one is live (RunDirBusy).
 
     run.json is written before LAMMPS starts, so a failed run still says what it was. A LAMMPS
-    failure raises seawall.run.lammps.LammpsError with the tail of log.lammps, its message led by
-    LAMMPS' ERROR line; a stop by the run guard (fix sph/guard) raises its subclass
-    seawall.run.guards.GuardError, led by the guard's line (cause, time, step, particle) and with
-    that line parsed in ``.stop``. Nothing is deleted: the dumps hold every frame written
-    before the stop, the restart files stay (resume with seawall.run.pipeline.resume_run).
+    failure raises seawall.run.lammps.LammpsError with the tail of log.lammps, its message led
+    by LAMMPS' ERROR line; a stop by the run guard (fix sph/guard) raises its subclass
+    seawall.run.guards.GuardError, led by the guard's line (cause, time, step, particle) and
+    with that line parsed in ``.stop``. Nothing is deleted: the dumps hold every frame written
+    before the stop, the restart files stay (resume with :func:`resume_run`).
     """
-    run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    write_run_json(scene, run_dir)
-    ranks = scene.run.ranks if np is None else np
-    # LAMMPS reads its input lazily, line by line: run a private copy, so editing
-    # inputs/wave.in during a long run cannot derail it (and the run keeps its exact input)
-    script = RunDir(run_dir).wave_in
-    shutil.copyfile(wave_input(), script)
-    result = _run_wave(script, run_dir, ranks, lammps_vars(scene), progress, timeout)
-    return RunResult(run_dir=run_dir, lammps=result)
+    rd = RunDir(run_dir)
+    what = "run.ranks" if ranks is None else "ranks"
+    ranks = check_ranks(scene.run.ranks if ranks is None else ranks,
+                        oversubscribe=oversubscribe, what=what)
+    budget = estimate(scene, ranks)
+    check(scene, budget, rd.path,
+          dataclasses.replace(limits, check_memory=limits.check_memory and not oversubscribe))
+    if log is not None:
+        log(budget.describe())
+    with rd.lock():
+        rd.claim(scene, overwrite=overwrite)
+        meta = run_metadata(scene)
+        meta["budget"] = dataclasses.asdict(budget)
+        rd.write_meta(meta)
+        copy_inputs(rd)
+        result = _run_wave(rd, ranks, lammps_vars(scene), progress, timeout)
+        mark_finished(rd, int(budget.steps))
+    return RunResult(run_dir=rd.path, lammps=result, budget=budget)
 
 
-def _run_wave(script: Path, run_dir: Path, ranks: int, variables: dict,
+def _run_wave(rd: RunDir, ranks: int, variables: dict,
               progress: Callable[[str], None] | None, timeout: float | None) -> LammpsRun:
     """run_lammps, with a failure explained by its first line (guard stop or LAMMPS error)."""
     try:
-        return run_lammps(input=script, cwd=run_dir, np=ranks, variables=variables,
+        return run_lammps(input=rd.wave_in, cwd=rd.path, ranks=ranks, variables=variables,
                           on_line=progress, timeout=timeout)
     except LammpsError as err:
-        raise explain(err, tail(RunDir(run_dir).screen)) from None
+        raise explain(err, tail(rd.screen)) from None
 
 
-def resume_run(run_dir: Path | str, *, np: int | None = None,
+def resume_run(run_dir: Path | str, *, ranks: int | None = None, oversubscribe: bool = False,
                progress: Callable[[str], None] | None = None,
                timeout: float | None = None) -> RunResult:
     """Continue a killed run in `run_dir` from its newest complete restart file.
 
-    Uses the run's own wave.in and the -var values recorded in run.json, plus
+    Uses the run's own wave.in (and parts) and the -var values recorded in run.json, plus
     ``-var restart FILE``; outputs written at or after the restart step are cut off first and
     the resumed run appends to them (seawall.run.resume), so an uninterrupted and a resumed run
-    have the same frames. `np` defaults to the scene's ranks (a restart file is read on any
-    number of ranks). Errors as run_scene; seawall.run.resume.ResumeError if there is nothing to
-    resume from.
+    have the same frames. `ranks` defaults to the scene's (a restart file is read on any
+    number of ranks) and is checked as run_scene checks it. Errors as run_scene;
+    seawall.run.resume.ResumeError if there is nothing to resume: no run directory, no
+    readable restart file, a run that finished.
     """
-    run_dir = Path(run_dir)
-    script = RunDir(run_dir).wave_in
-    if not script.is_file():
-        raise ResumeError(f"cannot resume {run_dir}: it has no wave.in (the run's own copy)")
-    if "label resume" not in script.read_text():
-        raise ResumeError(f"cannot resume {run_dir}: its wave.in predates -var restart")
-    meta, info = prepare_resume(run_dir)
-    ranks = int(meta["scene"].get("run", {}).get("ranks", 1)) if np is None else np
-    variables = {**meta["lammps_vars"], "restart": info.path.name}
-    result = _run_wave(script, run_dir, ranks, variables, progress, timeout)
-    return RunResult(run_dir=run_dir, lammps=result)
+    rd = RunDir(run_dir)
+    if ranks is not None:
+        check_ranks(ranks, oversubscribe=oversubscribe, what="ranks")
+    if not rd.path.is_dir():
+        raise ResumeError(f"cannot resume {rd.path}: there is no such folder")
+    with rd.lock():
+        meta = check_resumable(rd)
+        if ranks is None:
+            ranks = check_ranks(meta.ranks, oversubscribe=oversubscribe, what="run.ranks")
+        raw, info = prepare_resume(rd.path)
+        variables = {**raw["lammps_vars"], "restart": info.path.name}
+        result = _run_wave(rd, ranks, variables, progress, timeout)
+        mark_finished(rd, int(meta.derived.get("n_steps", 0)))
+    return RunResult(run_dir=rd.path, lammps=result)

@@ -18,17 +18,18 @@ run.json records each resume under "resumes".
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
-from seawall.errors import CannotResume
+from seawall.errors import CannotResume, MissingFile
 from seawall.io.dump import LammpsDump
+from seawall.run.lammps import parse_thermo
 from seawall.run.provenance import versions
-from seawall.run.rundir import LOGS, PADDLE_DAT, RESTART_FILES, RUN_JSON, TEXT_DUMPS, RunDir
+from seawall.run.rundir import (LOGS, PADDLE_DAT, RESTART_FILES, RUN_JSON, TEXT_DUMPS, RunDir,
+                                RunMeta)
 from seawall.run.runtime import executable, lammps_env
 
 
@@ -134,30 +135,74 @@ def trim_paddle(path: Path | str, step: int) -> int:
     return rows
 
 
+def last_thermo_step(log: Path) -> int | None:
+    """The step of the last thermo line in the end of a LAMMPS log (None if none is there)."""
+    try:
+        with open(log, "rb") as fh:
+            fh.seek(0, os.SEEK_END)
+            fh.seek(max(0, fh.tell() - (1 << 16)))
+            text = fh.read().decode(errors="replace")
+    except OSError:
+        return None
+    step = None
+    for block in parse_thermo(text):
+        if block.get("Step"):
+            step = int(block["Step"][-1])
+    return step
+
+
+def check_resumable(rd: RunDir) -> RunMeta:
+    """run.json of a run that can be resumed, else ResumeError saying why (not a run
+    directory, no wave.in of its own, a wave.in without the resume branch, a finished run);
+    a damaged run.json raises DamagedFile."""
+    try:
+        meta = rd.read_meta()
+    except MissingFile:
+        raise ResumeError(f"cannot resume {rd.path}: no {RUN_JSON} (not a seawall run "
+                          f"directory)") from None
+    if "lammps_vars" not in meta.raw:
+        raise ResumeError(f"cannot resume {rd.path}: {RUN_JSON} has no 'lammps_vars'")
+    if not rd.wave_in.is_file():
+        raise ResumeError(f"cannot resume {rd.path}: it has no wave.in (the run's own copy)")
+    if "label resume" not in rd.wave_in.read_text():
+        raise ResumeError(f"cannot resume {rd.path}: its wave.in predates -var restart")
+    n_steps = int(meta.derived.get("n_steps", 0))
+    done = meta.raw.get("finished")
+    last = None if done else last_thermo_step(rd.log)
+    if done or (n_steps and last is not None and last >= n_steps):
+        step = done["step"] if done else last
+        raise ResumeError(f"nothing to resume: {rd.path} finished its run (step {step:,} of "
+                          f"{n_steps:,}, t_end = {meta.t_end:g} s); reduce it with `seawall "
+                          f"reduce {rd.path}`")
+    return meta
+
+
+def mark_finished(rd: RunDir, step: int) -> None:
+    """Record in run.json that LAMMPS ran to the end (step `step`): a resume refuses it."""
+    raw = rd.read_raw()
+    raw["finished"] = {"step": int(step), "versions": versions()}
+    rd.write_meta(raw)
+
+
 def prepare_resume(run_dir: Path | str) -> tuple[dict, RestartInfo]:
     """Check `run_dir`, pick its restart file and cut its outputs back to before that step.
 
     Returns (run.json contents, the restart file).  Everything that can refuse a resume (no
     run.json, no readable restart, a gzip dump) is checked before anything is changed."""
-    run_dir = Path(run_dir)
-    meta_path = run_dir / RUN_JSON
-    if not meta_path.is_file():
-        raise ResumeError(f"cannot resume {run_dir}: no {RUN_JSON} (not a seawall run directory)")
-    meta = json.loads(meta_path.read_text())
-    if "lammps_vars" not in meta:
-        raise ResumeError(f"cannot resume {run_dir}: {RUN_JSON} has no 'lammps_vars'")
+    rd = RunDir(run_dir)
+    run_dir = rd.path
+    meta = check_resumable(rd).raw
     for name in TEXT_DUMPS:
         if _is_gzip(run_dir / name):
             raise ResumeError(f"{run_dir / name}: a gzip dump cannot be cut back and appended to")
     info = newest_restart(run_dir)
     kept = {name: trim_dump(run_dir / name, info.step) for name in TEXT_DUMPS}
     kept[PADDLE_DAT] = trim_paddle(run_dir / PADDLE_DAT, info.step)
-    k = RunDir(run_dir).keep_logs()
-    meta.setdefault("resumes", []).append({
+    k = rd.keep_logs()
+    meta = dict(meta)
+    meta["resumes"] = [*meta.get("resumes", []), {
         "restart": info.path.name, "step": info.step, "time": info.time,
         "kept": kept, "previous_logs": [f"{name}.{k}" for name in LOGS],
-        "versions": versions()})
-    tmp = meta_path.with_name(RUN_JSON + ".tmp")
-    tmp.write_text(json.dumps(meta, indent=2) + "\n")
-    os.replace(tmp, meta_path)
+        "versions": versions()}]
+    rd.write_meta(meta)
     return meta, info

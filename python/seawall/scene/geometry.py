@@ -120,7 +120,7 @@ def fluid_area(scene: Scene) -> float:
     return y_swl(scene) * g.L - bed_integral
 
 
-def _boundary_length(scene: Scene) -> dict[str, float]:
+def boundary_lengths(scene: Scene) -> dict[str, float]:
     """Lengths [m] of the solid boundaries carrying one layer of boundary particles."""
     g = scene.geometry
     x, y = bed_polyline(scene)
@@ -267,6 +267,6 @@ def dx_for_particle_count(scene: Scene, n: float, *, include_boundary: bool = Fa
     a = fluid_area(scene)
     if not include_boundary:
         return math.sqrt(a / n)
-    b = sum(_boundary_length(scene).values()) / scene.walls.spacing_over_dx
+    b = sum(boundary_lengths(scene).values()) / scene.walls.spacing_over_dx
     u = (-b + math.sqrt(b * b + 4.0 * a * n)) / (2.0 * a)
     return 1.0 / u

@@ -79,7 +79,7 @@ def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END) 
     nan = float("nan")
     start = time.perf_counter()
     try:
-        run_scene(scene, run_dir, np=1)
+        run_scene(scene, run_dir, ranks=1)
     except GuardError as err:
         s = err.stop
         return Cell(parameter, value, s.cause, s.time, nan, nan, nan, nan, nan, nan, nan,

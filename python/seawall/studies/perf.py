@@ -395,7 +395,7 @@ def _warm_up(scene: Scene, run_dir: Path, warm: float, ranks: int, reuse: bool):
                  "snap_every": 0}
     run_dir.mkdir(parents=True, exist_ok=True)
     write_run_json(scene, run_dir)
-    run = run_lammps(input=_copy(wave_input(), run_dir), cwd=run_dir, np=ranks,
+    run = run_lammps(input=_copy(wave_input(), run_dir), cwd=run_dir, ranks=ranks,
                      variables=variables)
     if not restart.is_file():
         raise FileNotFoundError(f"the warm-up run wrote no {restart}")
@@ -422,7 +422,7 @@ def _full(scene, restart, step, steps, run_dir, *, ranks, balance=1, tune=None, 
     write_run_json(scene, run_dir)
     variables = {**lammps_vars(scene), "restart": restart.name, "run_steps": step + steps,
                  "balance": balance, **(overrides or {})}
-    return run_lammps(input=script, cwd=run_dir, np=ranks, variables=variables)
+    return run_lammps(input=script, cwd=run_dir, ranks=ranks, variables=variables)
 
 
 def _pair_only(scene, restart, steps, neigh_every, run_dir):
@@ -434,7 +434,7 @@ def _pair_only(scene, restart, steps, neigh_every, run_dir):
                  "g": v["g"], "r0": v["r0"], "neigh_every": neigh_every,
                  "thermo_every": v["thermo_every"], "run_steps": steps}
     script = _copy(repo_root() / PAIR_ONLY, run_dir, "pair_only.in")
-    return run_lammps(input=script, cwd=run_dir, np=1, variables=variables)
+    return run_lammps(input=script, cwd=run_dir, ranks=1, variables=variables)
 
 
 # --------------------------------------------------------------------------------------------
@@ -737,7 +737,7 @@ def perf(out_dir: Path | str = "runs/perf", *, sizes=SIZES, steps: int = STEPS,
     run_dir = out_dir / "paper"
     run_dir.mkdir(parents=True, exist_ok=True)
     write_run_json(scene, run_dir)
-    run = run_lammps(input=_copy(wave_input(), run_dir), cwd=run_dir, np=RANKS,
+    run = run_lammps(input=_copy(wave_input(), run_dir), cwd=run_dir, ranks=RANKS,
                      variables={**lammps_vars(scene), "run_steps": paper_steps})
     seg = _segment("paper resolution, first steps", scene.resolution.dx, RANKS, "rcb", run,
                    run_dir)

@@ -245,7 +245,7 @@ def run_point(p: Point, out_dir: Path) -> Row:
     status, detail, t_reached = "ok", "", scene.time.t_end
     start = time.perf_counter()
     try:
-        run_scene(scene, run_dir, np=1)
+        run_scene(scene, run_dir, ranks=1)
     except GuardError as err:
         status, detail, t_reached = err.stop.cause, err.stop.detail, err.stop.time
     except LammpsError as err:
