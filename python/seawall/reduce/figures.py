@@ -17,7 +17,7 @@ from seawall.io.dump import LammpsDump
 from seawall.io.results import RunResults, read_results
 from seawall.model.physics import tait_pressure
 from seawall.reduce.reduction import reduce_run
-from seawall.run.rundir import RESULTS_H5, SNAP_DUMP, RunDir
+from seawall.run.rundir import FIGURE_FILES, SNAP_DUMP, RunDir
 from seawall.scene.geometry import BOUNDARY, FLUID, PADDLE
 
 PAPER_TIMES = (10.0, 20.0, 30.0, 40.0)  # Fig. 7 (a)-(d) [s]
@@ -63,7 +63,7 @@ def fig6_snapshot(run_dir, path, time: float = 20.0, res=None) -> Path:
     with the boundary particles (bed and wall, grey), the paddle (black) and the free surface
     of the water body (/surface/eta_body)."""
     run_dir = Path(run_dir)
-    r = _results(res if res is not None else run_dir / RESULTS_H5)
+    r = _results(res if res is not None else RunDir(run_dir).results_h5)
     snap = RunDir(run_dir).find_dump(SNAP_DUMP)
     if snap is None:
         raise FileNotFoundError(f"fig6_snapshot: no {SNAP_DUMP}(.gz) in {run_dir}")
@@ -172,18 +172,17 @@ def plot_run(run_dir, out_dir=None) -> list[Path]:
     Reduces the run first if results.h5 is missing.  Fig. 3 needs a paddle, Fig. 6 the
     snapshot dump; figures whose data the run lacks are skipped.
     """
-    run_dir = Path(run_dir)
-    out_dir = Path(out_dir) if out_dir is not None else run_dir / "figures"
-    h5 = run_dir / RESULTS_H5
-    if not h5.is_file():
-        reduce_run(run_dir)
-    r = read_results(h5)
+    rd = RunDir(run_dir)
+    out_dir = Path(out_dir) if out_dir is not None else rd.figures
+    if not rd.results_h5.is_file():
+        reduce_run(rd.path)
+    r = read_results(rd.results_h5)
     made = []
     if r.present.get("paddle", False) and r["paddle/time"].size:
-        made.append(fig3_paddle(r, out_dir / "fig3_paddle.png"))
-    if RunDir(run_dir).find_dump(SNAP_DUMP) is not None:
-        made.append(fig6_snapshot(run_dir, out_dir / "fig6_snapshot.png", res=r))
+        made.append(fig3_paddle(r, out_dir / FIGURE_FILES["fig3"]))
+    if rd.find_dump(SNAP_DUMP) is not None:
+        made.append(fig6_snapshot(rd.path, out_dir / FIGURE_FILES["fig6"], res=r))
     if r["wall/time"].size:
-        made.append(fig7_profiles(r, out_dir / "fig7_profiles.png"))
-        made.append(wall_force(r, out_dir / "wall_force.png"))
+        made.append(fig7_profiles(r, out_dir / FIGURE_FILES["fig7"]))
+        made.append(wall_force(r, out_dir / FIGURE_FILES["force"]))
     return made

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from seawall.errors import RunFailed
-from seawall.run.rundir import WAVE_IN, WAVE_PARTS
+from seawall.run.rundir import LOG, SCREEN, WAVE_IN, WAVE_PARTS
 from seawall.run.runtime import executable, lammps_env
 
 LOG_TAIL_LINES = 40
@@ -53,7 +53,7 @@ def tail(path: Path, lines: int = LOG_TAIL_LINES) -> str:
 
 
 def lammps_command(*, input: Path, ranks: int = 1,
-                   variables: Mapping[str, object] | None = None, log: str = "log.lammps",
+                   variables: Mapping[str, object] | None = None, log: str = LOG,
                    screen: bool = True) -> list[str]:
     """The argv of one LAMMPS run (mpirun only when ranks > 1).
 
@@ -86,9 +86,9 @@ def exit_reason(returncode: int) -> str:
 
 
 def run_lammps(*, input: Path | str, cwd: Path | str, ranks: int = 1,
-               variables: Mapping[str, object] | None = None, log: str = "log.lammps",
+               variables: Mapping[str, object] | None = None, log: str = LOG,
                timeout: float | None = None, on_line: Callable[[str], None] | None = None,
-               stdout_file: str | None = "lammps.out") -> LammpsRun:
+               stdout_file: str | None = SCREEN) -> LammpsRun:
     """Run `lmp -in input` in `cwd` on `ranks` MPI ranks with `-var` overrides.
 
     Screen output goes to `cwd/stdout_file` and, line by line, to `on_line` (for progress).
