@@ -1,6 +1,6 @@
 """Pure geometry of a scene: bed, still water, seawall probes, areas, particle counts.
 
-Coordinates (the contract shared with scene.py and inputs/wave.in): LAMMPS 2D, x horizontal
+Coordinates (the contract shared with sections.py and inputs/wave.in): LAMMPS 2D, x horizontal
 (paddle at small x, seawall at large x), y vertical, y = 0 the flat bed at the paddle.
 
     bed            y_b(x) = slope * max(0, x - x_toe)         for x_left <= x <= x_wall
@@ -8,8 +8,8 @@ Coordinates (the contract shared with scene.py and inputs/wave.in): LAMMPS 2D, x
     still water    y_swl = y_b(x_wall) + ds, filling x0 <= x <= x_wall (dry behind the paddle)
 
 All functions take a :class:`seawall.scene.Scene` (only its attributes are read, so this
-module does not import scene.py at run time), return floats or numpy arrays, use SI units
-and need no LAMMPS.
+module imports nothing of seawall.scene at run time: config.py and derive.py may import it),
+return floats or numpy arrays, use SI units and need no LAMMPS.
 """
 
 from __future__ import annotations
@@ -20,13 +20,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:  # pragma: no cover
-    from seawall.scene import Scene
+    from seawall.scene.config import Scene
 
 __all__ = [
-    "FLUID", "BOUNDARY", "PADDLE", "WALL_LAYER", "PADDLE_LAYER", "x_wall", "bed_height", "y_swl", "still_water_depth", "probe_heights", "probe_points",
-    "hydrostatic_pressure", "bed_polyline", "fluid_area", "fluid_particles", "boundary_particles",
-    "particle_counts",
-    "estimated_particle_count", "dx_for_particle_count",
+    "FLUID", "BOUNDARY", "PADDLE", "WALL_LAYER", "PADDLE_LAYER", "x_wall", "bed_height", "y_swl",
+    "still_water_depth", "probe_heights", "probe_points", "hydrostatic_pressure", "bed_polyline",
+    "fluid_area", "fluid_particles", "boundary_particles", "wall_layer_count", "wall_layers",
+    "particle_counts", "estimated_particle_count", "dx_for_particle_count",
 ]
 
 # LAMMPS atom types of inputs/wave.in's particles (its "group ... type" lines)
@@ -236,7 +236,7 @@ def particle_counts(scene: Scene, dx: float | None = None) -> dict[str, int]:
     """Particle numbers at spacing dx [m] (default the scene's): fluid, walls, paddle, total.
 
     Exact: counted from fluid_particles / boundary_particles, which mirror inputs/wave.in
-    (tests/test_wave_input.py checks positions and counts against a LAMMPS run).
+    (tests/run/test_wave_input.py checks positions and counts against a LAMMPS run).
     """
     if dx is not None:
         scene = scene.replace({"resolution.dx": float(dx)})

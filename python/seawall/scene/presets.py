@@ -12,15 +12,17 @@ of its kernel (H/dx = 160: the discretisation error), with the error against Mar
 beside it; the cost is CPU seconds per simulated second per 10,000 particles of that run
 (1 rank), and per particle-step, which carries over to other scenes:
 :func:`estimated_cpu_seconds` (the step count per simulated second is (c0 + v_max) /
-(cfl h), so the cost per simulated second differs between scenes). tests/test_presets.py checks these numbers
-against results/tradeoff.csv, so a new sweep that moves the front fails until they follow.
+(cfl h), so the cost per simulated second differs between scenes). tests/scene/test_presets.py
+checks these numbers against results/tradeoff.csv, so a new sweep that moves the front fails until they follow.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from seawall.scene import Scene
+from seawall.scene.config import Scene
+from seawall.scene.derive import derived
+from seawall.scene.geometry import particle_counts
 
 
 @dataclass(frozen=True)
@@ -37,7 +39,7 @@ class Preset:
     cpu_per_particle_step: float   # CPU s per particle and step (dam break, 1 rank)
 
 
-# from results/tradeoff.csv (sweep of 2026-12-13; tests/test_presets.py checks them): on the
+# from results/tradeoff.csv (sweep of 2026-12-13; tests/scene/test_presets.py checks them): on the
 # measured front the default scheme (Lucy, h/dx 1.3, CFL 0.1, Mach 0.1) wins at every level
 PRESETS: dict[str, Preset] = {
     "draft": Preset("draft", 20, 1.3, "lucy", 0.1, 0.1, front_error=0.0883,
@@ -63,9 +65,6 @@ def estimated_cpu_seconds(scene: Scene, name: str) -> float:
     """CPU seconds (1 rank) to run `scene` at preset `name`: particles x steps x the measured
     CPU time per particle-step of the preset's dam-break run (a 2-rank run takes about half,
     see results/bench_steps.md)."""
-    from seawall.scene import derived
-    from seawall.scene.geometry import particle_counts
-
     s = apply_preset(scene, name)
     return particle_counts(s)["total"] * derived(s)["n_steps"] * preset(name).cpu_per_particle_step
 

@@ -1,0 +1,385 @@
+"""The rules a scene must keep: :func:`validate` lists every problem of a constructed Scene.
+
+Three passes, in this order (so that one mistake gives one message, not a cascade):
+
+1. :func:`_types`: every field present (unless optional) and of its kind (sections.py's
+   field metadata); a field that fails is marked bad and no later rule looks at it.
+2. one function per section for the rules of its own fields (``_geometry`` ... ``_guard``).
+3. the cross-field rules (``_tank`` ... ``_rates``); each names the fields it depends on and
+   is skipped when one of them is bad.  Their order matters: a field a cross rule marks bad
+   is not used by the rules after it.
+
+Every problem names the field by its dotted TOML name, its value and the rule it breaks.  A new
+field's rule goes into its section's function; a rule between sections into pass 3.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any, Callable
+
+from seawall.model import physics, waves
+from seawall.scene.problems import Problem
+from seawall.scene.sections import MACH_MAX, SECTIONS, TAIT_GAMMA, TOP_KEYS
+
+__all__ = ["validate"]
+
+
+class _Checks:
+    """The problems found so far, the fields that are bad, the values that passed pass 1."""
+
+    def __init__(self) -> None:
+        self.problems: list[Problem] = []
+        self.bad: set[str] = set()
+        self.val: dict[str, Any] = {}
+        self.has_paddle = False
+        self.by_waves = False  # the paddle given by the waves it must make (wave_height, period)
+
+    def add(self, name: str, value: Any, rule: str) -> None:
+        self.problems.append(Problem(name, value, rule))
+        self.bad.add(name)
+
+    def check(self, name: str, ok: Callable[[], bool], rule: str, *deps: str) -> None:
+        """Report `name` with `rule` unless ok(); skip if name or a dependency is bad."""
+        if any(n in self.bad or n not in self.val for n in (name, *deps)):
+            return
+        if not ok():
+            self.add(name, self.val[name], rule)
+
+    def positive(self, *names: str) -> None:
+        for n in names:
+            self.check(n, lambda n=n: self.val[n] > 0, "must be > 0")
+
+
+def validate(s) -> list[Problem]:
+    """Every problem of a constructed scene (a :class:`seawall.scene.Scene`), in a stable
+    order; empty if it is valid."""
+    c = _Checks()
+    _types(c, s)
+    for section_rules in (_geometry, _fluid, _resolution, _paddle, _walls, _time, _output, _run,
+                          _guard):
+        section_rules(c)
+    for cross_rules in (_tank, _probes, _levels, _spacing, _rates):
+        cross_rules(c)
+    return c.problems
+
+
+# ---- pass 1: presence and kind ---------------------------------------------------------------
+
+def _type_ok(kind: str, v: Any) -> str | None:
+    """None if v fits kind, else the rule text."""
+    if kind.startswith("choice:"):
+        choices = kind.split(":", 1)[1].split("|")
+        return None if v in choices else f"must be one of {', '.join(map(repr, choices))}"
+    if kind == "int":
+        if type(v) is int:
+            return None
+        return "must be an integer"
+    if v is None and kind in ("float?", "floats?"):
+        return None
+    if kind == "floats?":
+        if not isinstance(v, (list, tuple)) or not v:
+            return "must be a non-empty list of numbers"
+        bad = [_type_ok("float", x) for x in v]
+        return next((f"every entry {b}" for b in bad if b), None)
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return "must be a number"
+    if not math.isfinite(v):
+        return "must be finite"
+    return None
+
+
+def _types(c: _Checks, s) -> None:
+    for key in TOP_KEYS:
+        v = getattr(s, key)
+        if v is None and key == "name":
+            c.add("name", v, "required (missing)")
+        elif not isinstance(v, str):
+            c.add(key, v, "must be a string")
+    if "name" not in c.bad and not s.name.strip():
+        c.add("name", s.name, "must not be empty")
+    for sec, cls in SECTIONS.items():
+        obj = getattr(s, sec)
+        if obj is None and sec == "paddle":
+            continue
+        if not isinstance(obj, cls):
+            c.add(sec, obj, f"must be a {cls.__name__}")
+            c.bad.update(f"{sec}.{f.name}" for f in dataclasses.fields(cls))
+            continue
+        c.has_paddle |= sec == "paddle"
+        for f in dataclasses.fields(cls):
+            name, v = f"{sec}.{f.name}", getattr(obj, f.name)
+            kind = f.metadata["kind"]
+            if v is None and kind not in ("float?", "floats?"):
+                c.add(name, v, f"required (missing), {f.metadata['doc']} [{f.metadata['unit']}]")
+                continue
+            rule = _type_ok(kind, v)
+            if rule:
+                c.add(name, v, f"{rule} [{f.metadata['unit']}]")
+            else:
+                c.val[name] = v
+    c.by_waves = c.has_paddle and (c.val.get("paddle.wave_height") is not None
+                                   or c.val.get("paddle.period") is not None)
+
+
+# ---- pass 2: each section's own fields -------------------------------------------------------
+
+def _geometry(c: _Checks) -> None:
+    v = c.val.get
+    c.positive("geometry.L", "geometry.ds", "geometry.wall_height", "geometry.paddle_height",
+               "geometry.headroom")
+    c.check("geometry.slope", lambda: 0.0 <= v("geometry.slope") <= 1.0,
+            "must be in [0, 1] (tan alpha, the bed rising toward the wall; 0 = flat)")
+
+
+def _fluid(c: _Checks) -> None:
+    v = c.val.get
+    c.positive("fluid.v_max")
+    c.check("fluid.rho0", lambda: 100.0 <= v("fluid.rho0") <= 20000.0,
+            "must be in [100, 20000] kg/m^3 (SI: water is 1000)")
+    c.check("fluid.gamma", lambda: v("fluid.gamma") == TAIT_GAMMA,
+            "must be 7: LAMMPS pair sph/taitwater hard-codes the Tait exponent gamma = 7")
+    c.check("fluid.mach", lambda: 0.0 < v("fluid.mach") <= MACH_MAX,
+            f"must be in (0, {MACH_MAX}] (weak compressibility)")
+    c.check("fluid.c0", lambda: v("fluid.c0") is None or v("fluid.c0") > 0, "must be > 0 m/s")
+    c.check("fluid.alpha", lambda: 0.0 <= v("fluid.alpha") <= 1.0,
+            "must be in [0, 1] (Monaghan artificial viscosity)")
+    c.check("fluid.g", lambda: 0.0 < v("fluid.g") <= 100.0, "must be in (0, 100] m/s^2")
+
+
+def _resolution(c: _Checks) -> None:
+    c.positive("resolution.dx")
+    c.check("resolution.h_over_dx", lambda: 1.0 <= c.val["resolution.h_over_dx"] <= 3.0,
+            "must be in [1, 3] (h/dx; kernel support 2h must hold enough neighbours)")
+
+
+def _paddle(c: _Checks) -> None:
+    """One form of the law, (amplitude, omega) or the waves (wave_height, period), and signs."""
+    if not c.has_paddle:
+        return
+    v = c.val.get
+    law, other = (("wave_height", "period"), ("amplitude", "omega")) if c.by_waves else (
+        ("amplitude", "omega"), ("wave_height", "period"))
+    for n in law:
+        if f"paddle.{n}" in c.val and v(f"paddle.{n}") is None:
+            c.add(f"paddle.{n}", None, f"required with paddle.{law[1 - law.index(n)]} "
+                  "(give amplitude and omega, or wave_height and period)")
+    for n in other:
+        if v(f"paddle.{n}") is not None:
+            c.add(f"paddle.{n}", v(f"paddle.{n}"), f"must not be given with paddle.{law[0]} "
+                  "(give amplitude and omega, or wave_height and period)")
+    unit = {"amplitude": "m (no paddle: omit [paddle])", "omega": "rad/s",
+            "wave_height": "m", "period": "s"}
+    for n in law:
+        c.check(f"paddle.{n}", lambda n=n: v(f"paddle.{n}") > 0, f"must be > 0 {unit[n]}")
+    c.check("paddle.lam", lambda: v("paddle.lam") < 0.0,
+            "must be < 0 1/s: eq. (6)'s ramp 1 - exp(lambda t) must settle (> 0 grows without "
+            "bound; = 0 is 0 forever, the paddle would never move)")
+    c.check("paddle.t_start", lambda: v("paddle.t_start") >= 0.0, "must be >= 0 s")
+
+
+def _walls(c: _Checks) -> None:
+    v = c.val.get
+    c.check("walls.D", lambda: v("walls.D") is None or v("walls.D") > 0, "must be > 0 m^2/s^2")
+    c.positive("walls.p2")
+    c.check("walls.spacing_over_dx", lambda: 0.0 < v("walls.spacing_over_dx") <= 1.0,
+            "must be in (0, 1] (boundary particles no sparser than the fluid, or fluid leaks)")
+
+
+def _time(c: _Checks) -> None:
+    c.positive("time.t_end")
+    c.check("time.cfl", lambda: 0.0 < c.val["time.cfl"] <= 1.0, "must be in (0, 1]")
+
+
+def _output(c: _Checks) -> None:
+    v = c.val.get
+    c.positive("output.probe_spacing", "output.probe_rate")
+    for n in ("output.snapshot_interval", "output.restart_interval", "output.thermo_interval"):
+        c.check(n, lambda n=n: v(n) >= 0.0, "must be >= 0 s (0 = off)")
+    c.check("output.wall_dump",
+            lambda: v("output.wall_dump") != "binary" or v("output.restart_interval") == 0.0,
+            "= 'binary' needs output.restart_interval = 0: LAMMPS does not append to a binary "
+            "dump, so resuming would overwrite the frames written before the restart",
+            "output.restart_interval")
+
+
+def _run(c: _Checks) -> None:
+    c.check("run.ranks", lambda: c.val["run.ranks"] >= 1, "must be >= 1")
+
+
+def _guard(c: _Checks) -> None:
+    c.check("guard.speed_over_c0", lambda: 0.0 < c.val["guard.speed_over_c0"] <= 1.0,
+            "must be in (0, 1] (a fluid particle at the sound speed c0 is past any WCSPH "
+            "model)")
+
+
+# ---- pass 3: rules between fields ------------------------------------------------------------
+# Lengths the cross rules share, from the values of pass 1 (v = c.val.get).
+
+def _fmt(fn: Callable[[], float]) -> str:
+    """Format a number computed by fn() for a message; '?' if it cannot be computed."""
+    try:
+        return f"{fn():.6g}"
+    except Exception:  # a dependency is bad; the rule using it is skipped anyway
+        return "?"
+
+
+def _x_wall(v) -> float:
+    return v("geometry.x0") + v("geometry.L")
+
+
+def _y_bed_wall(v) -> float:
+    return v("geometry.slope") * max(0.0, _x_wall(v) - v("geometry.x_toe"))
+
+
+def _y_swl(v) -> float:
+    return _y_bed_wall(v) + v("geometry.ds")
+
+
+def _amplitude(c: _Checks) -> float:
+    """The paddle amplitude A [m], also when the scene gives the waves instead; 0 without."""
+    v = c.val.get
+    if not c.has_paddle:
+        return 0.0
+    if not c.by_waves:
+        return v("paddle.amplitude")
+    depth = _y_swl(v) - v("geometry.slope") * max(0.0, v("geometry.x0") - v("geometry.x_toe"))
+    return 0.5 * waves.piston_stroke(v("paddle.wave_height"), v("paddle.period"), depth,
+                                     v("fluid.g"))
+
+
+def _amplitude_deps(c: _Checks) -> tuple[str, ...]:
+    if not c.has_paddle:
+        return ()
+    if not c.by_waves:
+        return ("paddle.amplitude",)
+    return ("paddle.wave_height", "paddle.period", "geometry.slope", "geometry.x_toe",
+            "geometry.ds", "geometry.L", "fluid.g")
+
+
+def _tank(c: _Checks) -> None:
+    """The paddle's excursion, the slope's start and the fill inside the tank."""
+    v = c.val.get
+    A, A_dep = (lambda: _amplitude(c)), _amplitude_deps(c)
+    c.check("geometry.x_left", lambda: v("geometry.x_left") < v("geometry.x0") - A(),
+            "must be < geometry.x0 - paddle.amplitude = "
+            f"{_fmt(lambda: v('geometry.x0') - A())} m (the paddle and its excursion x0 +- A "
+            "must lie inside the tank)", "geometry.x0", *A_dep)
+    if c.has_paddle:
+        c.check("geometry.L", lambda: v("geometry.L") > A(),
+                f"must be > paddle.amplitude = {_fmt(A)} m (the seawall at x0 + L must lie "
+                "beyond the paddle's excursion x0 + A)", *A_dep)
+    c.check("geometry.x_toe",
+            lambda: v("geometry.x_left") <= v("geometry.x_toe") <= _x_wall(v),
+            "must be in [geometry.x_left, x_wall = x0 + L] = "
+            f"[{_fmt(lambda: v('geometry.x_left'))}, {_fmt(lambda: _x_wall(v))}] m",
+            "geometry.x_left", "geometry.x0", "geometry.L")
+    c.check("geometry.fill_length",
+            lambda: v("geometry.fill_length") is None
+            or 0.0 < v("geometry.fill_length") <= v("geometry.L"),
+            f"must be in (0, geometry.L = {_fmt(lambda: v('geometry.L'))}] m", "geometry.L")
+
+
+def _increasing(xs) -> bool:
+    return all(a < b for a, b in zip(xs, xs[1:]))
+
+
+def _probes(c: _Checks) -> None:
+    """Probe heights on the wall face, the near-wall band and the gauges in the flume."""
+    v = c.val.get
+    A, A_dep = (lambda: _amplitude(c)), _amplitude_deps(c)
+    c.check("output.probe_heights",
+            lambda: v("output.probe_heights") is None or (
+                all(0.0 < z < v("geometry.wall_height") for z in v("output.probe_heights"))
+                and _increasing(v("output.probe_heights"))),
+            f"must increase and lie in (0, geometry.wall_height = "
+            f"{_fmt(lambda: v('geometry.wall_height'))}) m above the wall toe",
+            "geometry.wall_height")
+    c.check("output.probe_band",
+            lambda: v("output.probe_band") is None
+            or v("output.probe_band") >= 2.0 * v("resolution.h_over_dx") * v("resolution.dx"),
+            "must be >= the kernel support 2h = 2 h_over_dx dx (a probe on the wall sums over it)",
+            "resolution.h_over_dx", "resolution.dx")
+    c.check("output.gauges",
+            lambda: v("output.gauges") is None or (
+                all(v("geometry.x0") + A() < x < _x_wall(v) for x in v("output.gauges"))
+                and _increasing(v("output.gauges"))),
+            f"must increase and lie between the paddle's excursion x0 + A = "
+            f"{_fmt(lambda: v('geometry.x0') + A())} m and the wall x0 + L = "
+            f"{_fmt(lambda: _x_wall(v))} m", "geometry.x0", "geometry.L", *A_dep)
+
+
+def _levels(c: _Checks) -> None:
+    """Still water below the crest and the paddle top; paddle top and crest below the lid."""
+    v = c.val.get
+    c.check("geometry.ds", lambda: v("geometry.ds") < v("geometry.wall_height"),
+            f"must be < geometry.wall_height = {_fmt(lambda: v('geometry.wall_height'))} m "
+            "(still water below the seawall crest)", "geometry.wall_height")
+    geo_deps = ("geometry.x0", "geometry.L", "geometry.x_toe", "geometry.slope", "geometry.ds")
+    y_swl = lambda: _y_swl(v)  # noqa: E731
+    y_top = lambda: _y_swl(v) + v("geometry.headroom")  # noqa: E731
+    c.check("geometry.paddle_height", lambda: v("geometry.paddle_height") > y_swl(),
+            f"must be > the still-water level y_swl = {_fmt(y_swl)} m (paddle top above the "
+            "water)", *geo_deps)
+    c.check("geometry.paddle_height", lambda: v("geometry.paddle_height") < y_top(),
+            f"must be < the domain top y_swl + headroom = {_fmt(y_top)} m",
+            *geo_deps, "geometry.headroom")
+    c.check("geometry.wall_height",
+            lambda: _y_bed_wall(v) + v("geometry.wall_height") < y_top(),
+            f"the crest y_wall_toe + wall_height must be < the domain top y_swl + headroom = "
+            f"{_fmt(y_top)} m (crest at "
+            f"{_fmt(lambda: _y_bed_wall(v) + v('geometry.wall_height'))})",
+            *geo_deps, "geometry.headroom")
+
+
+def _spacing(c: _Checks) -> None:
+    """Particle spacing against the depth; the wall force's exponents and range."""
+    v = c.val.get
+    c.check("resolution.dx", lambda: v("resolution.dx") <= v("geometry.ds") / 10.0,
+            f"must be <= geometry.ds / 10 = {_fmt(lambda: v('geometry.ds') / 10.0)} m "
+            "(at least 10 particles over the depth at the wall)", "geometry.ds")
+    c.check("walls.p1", lambda: v("walls.p1") > v("walls.p2"),
+            f"must be > walls.p2 = {_fmt(lambda: v('walls.p2'))} (p1 > p2 > 0: a repulsive "
+            "wall)", "walls.p2")
+    c.check("walls.r0_over_dx",
+            lambda: 0.5 <= v("walls.r0_over_dx") <= 2.0 * v("resolution.h_over_dx"),
+            "must be in [0.5, 2 h/dx] = "
+            f"[0.5, {_fmt(lambda: 2.0 * v('resolution.h_over_dx'))}] (0.5 dx <= r0 <= 2h)",
+            "resolution.h_over_dx")
+    c.check("output.probe_spacing", lambda: v("output.probe_spacing") <= v("geometry.ds"),
+            f"must be in (0, geometry.ds = {_fmt(lambda: v('geometry.ds'))}] m", "geometry.ds")
+
+
+def _rates(c: _Checks) -> None:
+    """The sound speed's Mach number; sample rates between one a run and one a step."""
+    v = c.val.get
+    if v("fluid.c0") is not None:
+        c.check("fluid.c0", lambda: v("fluid.v_max") / v("fluid.c0") <= MACH_MAX,
+                f"gives Mach v_max / c0 = {_fmt(lambda: v('fluid.v_max') / v('fluid.c0'))} > "
+                f"{MACH_MAX}; c0 must be >= {_fmt(lambda: v('fluid.v_max') / MACH_MAX)} m/s",
+                "fluid.v_max")
+    c0_deps = ("fluid.c0", "fluid.v_max") if v("fluid.c0") is not None else (
+        "fluid.c0", "fluid.v_max", "fluid.mach")
+    dt_deps = (*c0_deps, "resolution.dx", "resolution.h_over_dx", "time.cfl")
+
+    def dt() -> float:
+        c0 = v("fluid.c0") if v("fluid.c0") is not None else physics.sound_speed(
+            v("fluid.v_max"), v("fluid.mach"))
+        return physics.cfl_time_step(v("resolution.h_over_dx") * v("resolution.dx"), c0,
+                                     v("fluid.v_max"), v("time.cfl"))
+
+    rate_rule = (f"must be in [1/t_end, 1/dt] = [{_fmt(lambda: 1.0 / v('time.t_end'))}, "
+                 f"{_fmt(lambda: 1.0 / dt())}] Hz (at least one sample per run, at most one per "
+                 "step)")
+    c.check("output.gauge_rate",
+            lambda: not v("output.gauges")  # without gauges the rate is not used
+            or 1.0 / v("time.t_end") <= v("output.gauge_rate") <= 1.0 / dt(),
+            rate_rule, "time.t_end", *dt_deps)
+    c.check("output.probe_rate",
+            lambda: 1.0 / v("time.t_end") <= v("output.probe_rate") <= 1.0 / dt(),
+            rate_rule, "time.t_end", *dt_deps)
+    # an output interval longer than the run is allowed: a short run (--t-end) just writes fewer
+    if c.has_paddle:
+        c.check("paddle.t_start", lambda: v("paddle.t_start") < v("time.t_end"),
+                f"must be < time.t_end = {_fmt(lambda: v('time.t_end'))} s", "time.t_end")
