@@ -1,20 +1,50 @@
-"""inputs/wave.in by hand (its own defaults) and via Python (every value from the scene) agree."""
+"""inputs/wave.in by hand (its own defaults) and via Python (every value from the scene) agree.
+
+Both run the file as its users do, whatever seawall.run.pipeline does today: by hand from a
+checkout (``lmp -in inputs/wave.in``, the parts found in inputs/wave/), and as the run
+directory holds it (wave.in and wave/*.in copied there, ``-var wavedir wave``).
+"""
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from seawall.run.lammps import parse_thermo, run_lammps
-from seawall.run.pipeline import wave_input
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import derived, geometry, load_scene
-from testkit import SCENES
+from testkit import ROOT, SCENES
 
+WAVE_IN = ROOT / "inputs" / "wave.in"
+PARTS = ROOT / "inputs" / "wave"
 HAND_DX = 0.1  # wave.in's default: the paper scene at a coarse dx
 TEXT_VARS = ("pairsph", "walldump", "gauge_sel")  # the -var values that are not numbers
+
+
+def checkout_layout(dest: Path) -> Path:
+    """dest/inputs/wave.in and dest/inputs/wave/*.in, as in a checkout; returns the wave.in."""
+    shutil.copytree(PARTS, dest / "inputs" / "wave")
+    return Path(shutil.copyfile(WAVE_IN, dest / "inputs" / "wave.in"))
+
+
+def run_dir_layout(dest: Path) -> Path:
+    """dest/wave.in and dest/wave/*.in, as a run directory holds them; returns the wave.in."""
+    shutil.copytree(PARTS, dest / "wave")
+    return Path(shutil.copyfile(WAVE_IN, dest / "wave.in"))
+
+
+def by_hand(cwd: Path, variables: dict, **kw):
+    """`lmp -in inputs/wave.in -var ...` from a checkout (cwd): wave.in's default wavedir."""
+    return run_lammps(input=checkout_layout(cwd), cwd=cwd, np=1, variables=variables, **kw)
+
+
+def as_run_dir(cwd: Path, variables: dict, **kw):
+    """wave.in as the pipeline runs it: its copy in the run directory, -var wavedir wave."""
+    return run_lammps(input=run_dir_layout(cwd), cwd=cwd, np=1,
+                      variables={**variables, "wavedir": "wave"}, **kw)
 
 
 def read_resolved(path: Path) -> dict[str, str]:
@@ -28,9 +58,8 @@ def two_runs(tmp_path_factory):
     scene = load_scene(SCENES / "seawall_paper.toml").replace({"resolution.dx": HAND_DX})
     hand = tmp_path_factory.mktemp("hand")
     piped = tmp_path_factory.mktemp("python")
-    run_lammps(input=wave_input(), cwd=hand, np=1, variables={"run_steps": 50}, timeout=300)
-    run_lammps(input=wave_input(), cwd=piped, np=1,
-               variables={**lammps_vars(scene), "run_steps": 50}, timeout=300)
+    by_hand(hand, {"run_steps": 50}, timeout=300)
+    as_run_dir(piped, {**lammps_vars(scene), "run_steps": 50}, timeout=300)
     return scene, hand, piped
 
 
@@ -96,8 +125,7 @@ def test_scene_without_paddle_or_snapshots_emits_no_such_commands(tmp_path):
     """Model only what the scene requires: the tank has no paddle and asks for no snapshots."""
     scene = load_scene(SCENES / "tank_hydrostatic.toml")
     assert lammps_vars(scene)["paddle"] == "0" and lammps_vars(scene)["snap_every"] == "0"
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
-               variables={**lammps_vars(scene), "run_steps": 5}, timeout=120)
+    as_run_dir(tmp_path, {**lammps_vars(scene), "run_steps": 5}, timeout=120)
     executed = (tmp_path / "log.lammps").read_text().splitlines()
     assert not [line for line in executed if line.startswith(("fix pad ", "fix padout "))]
     assert not [line for line in executed if line.startswith("dump snap ")]
@@ -117,8 +145,7 @@ def test_cubic_kernel_scene_runs_the_cubic_pair_style(tmp_path, treatment):
     scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
         {"resolution.kernel": "cubic", "walls.treatment": treatment})
     assert lammps_vars(scene)["pairsph"] == "sph/taitwater/cubic"
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
-               variables={**lammps_vars(scene), "run_steps": 300}, timeout=300)
+    as_run_dir(tmp_path, {**lammps_vars(scene), "run_steps": 300}, timeout=300)
     executed = (tmp_path / "log.lammps").read_text().splitlines()
     assert "pair_style   hybrid sph/taitwater/cubic zero" in "\n".join(executed)
     coeffs = [line for line in executed if line.startswith("pair_coeff") and "sph/" in line]
@@ -138,8 +165,7 @@ def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
     scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
         {"output.gauges": [0.6, 1.4], "output.gauge_rate": 100.0})
     d = derived(scene)
-    run_lammps(input=wave_input(), cwd=tmp_path, np=1,
-               variables={**lammps_vars(scene), "run_steps": 3 * d["gauge_every"]}, timeout=120)
+    as_run_dir(tmp_path, {**lammps_vars(scene), "run_steps": 3 * d["gauge_every"]}, timeout=120)
     dump = LammpsDump(tmp_path / "dump.gauge.lammpstrj", dt=d["dt"], columns=("type", "x"))
     assert dump.n_frames == 4  # steps 0, 1, 2, 3 x gauge_every
     for fr in dump:
@@ -149,3 +175,4 @@ def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
         # every fluid column within the band: (2 x 2 halfwidth / dx) columns x 25 rows
         assert len(x) >= 0.9 * 2 * (2 * d["gauge_halfwidth"] / scene.resolution.dx) * 25
     dump.close()
+
