@@ -176,3 +176,138 @@ def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
         assert len(x) >= 0.9 * 2 * (2 * d["gauge_halfwidth"] / scene.resolution.dx) * 25
     dump.close()
 
+
+# ---------------------------------------------------------------------------------------------
+# wave/checks.in: a -var that makes no physical sense stops the run with one line naming it
+# ---------------------------------------------------------------------------------------------
+
+# (name, a bad value, words of its rule) for every check; against wave.in's own defaults (the
+# paper scene at dx 0.1 m: x0 1.6, A 0.5, L 20, ds 3, still water at 4 m, h 0.13 m, tend 40)
+BAD_VARS = [
+    ("dx", "0", "must be > 0 m"), ("dx", "-0.1", "must be > 0 m"),
+    ("hfac", "0.5", "must be in [1, 3]"),
+    ("L", "0", "must be > 0 m"), ("L", "0.4", "must be > A = 0.5 m"),
+    ("slope", "-0.05", "must be in [0, 1]"),
+    ("ds", "0", "must be > 0 m"),
+    ("wall_h", "2.0", "must be > ds = 3.0 m"),
+    ("paddle_h", "0", "must be > 0 m"),
+    ("headroom", "-1", "must be > 0 m"),
+    ("xtoe", "30", "must be in [xleft, x0 + L] = [0.0, 21.6] m"),
+    ("fill", "25", "must be in (0, L = 20.0] m"), ("fill", "0", "must be in (0, L"),
+    ("ytop", "3.0", "must be > the still-water level 4 m"),
+    ("rho0", "1", "must be in [100, 20000] kg/m^3"),
+    ("vmax", "0", "must be > 0 m/s"),
+    ("c0", "-150", "must be >= vmax / 0.3 = 50 m/s"), ("c0", "40", "Mach vmax / c0 <= 0.3"),
+    ("visc", "-0.1", "must be in [0, 1]"),
+    ("g", "0", "must be in (0, 100] m/s^2"),
+    ("paddle", "2", "must be 0 (a fixed wall at x0) or 1"),
+    ("A", "0", "must be > 0 m"), ("A", "-0.5", "must be > 0 m"),
+    ("lambda", "0", "must be < 0 1/s"), ("lambda", "0.1", "must be < 0 1/s"),
+    ("omega", "-10", "must be > 0 rad/s"),
+    ("tstart", "-1", "must be in [0, tend = 40.0) s"), ("tstart", "50", "[0, tend = 40.0) s"),
+    ("xleft", "1.2", "must be < x0 - A = 1.1 m"),
+    ("D", "-5", "must be > 0 m^2/s^2, or -1"), ("D", "0", "must be > 0 m^2/s^2"),
+    ("p2", "0", "must be > 0"),
+    ("p1", "3", "must be > p2 = 4.0"),
+    ("r0", "0.01", "must be in [dx/2, 2h] = [0.05, 0.26] m"), ("r0", "0.5", "[dx/2, 2h]"),
+    ("bspace", "0.2", "must be in (0, dx = 0.1] m"), ("bspace", "0", "(0, dx = 0.1] m"),
+    ("adami", "2", "must be 0 (LJ walls only) or 1"),
+    ("tend", "0", "must be > 0 s"), ("tend", "-40", "must be > 0 s"),
+    ("cfl", "-0.1", "must be in (0, 1]"), ("cfl", "2", "must be in (0, 1]"),
+    ("dt", "-0.001", "must be > 0 s, or -1"), ("dt", "0", "must be > 0 s"),
+    ("probe_rate", "0", "must be > 0 Hz"),
+    ("snap_dt", "-1", "must be >= 0 s"),
+    ("restart_dt", "-5", "must be >= 0 s"),
+    ("thermo_dt", "0", "must be > 0 s"),
+    ("probe_every", "0", "must be >= 1 steps"),
+    ("probe_band", "0.1", "must be >= the kernel support 2h = 0.26 m"),
+    ("snap_every", "-2", "must be >= 0 steps"),
+    ("restart_every", "-2", "must be >= 0 steps"),
+    ("thermo_every", "-2", "must be >= 0 steps"),
+    ("gauge_every", "-1", "must be >= 0 steps"),
+    ("balance", "2", "must be 0 (brick) or 1"),
+    ("run_steps", "-2", "must be >= 0 steps, or -1"),
+    ("guard", "-1", "must be 0 (off) or 1 (on)"),
+    ("guard_every", "0", "must be >= 1 steps"),
+    ("guard_k", "0", "must be > 0"),
+    ("guard_mach", "1.5", "must be in (0, 1]"), ("guard_mach", "0", "must be in (0, 1]"),
+    ("guard_tol", "-0.5", "must be > 0 m, or -1"),
+    ("guard_noise", "0", "must be > 0"),
+]
+# index variables of wave.in without a range check, and why
+UNCHECKED = {
+    "x0": "any position: the tank's parts are placed relative to it",
+    "pairsph": "a pair style name: LAMMPS names an unknown one",
+    "walldump": "a file name", "gauge_sel": "an atom-style condition: LAMMPS parses it",
+    "restart": "a file name: wave.in stops on one that does not exist",
+    "wavedir": "a folder: LAMMPS names a part it cannot open",
+}
+
+
+def index_variables(text: str) -> list[str]:
+    return [line.split()[1] for line in text.splitlines()
+            if line.startswith("variable ") and line.split()[2] == "index"]
+
+
+def test_every_var_of_wave_in_is_checked_or_says_why_not():
+    checks = (PARTS / "checks.in").read_text()
+    checked = {line.split("ERROR: wave.in: ", 1)[1].split()[0]
+               for line in checks.splitlines() if line.startswith("if ") and "ERROR: wave.in: " in line}
+    assert checked == {name for name, _, _ in BAD_VARS}  # each check is tried below
+    assert checked | set(UNCHECKED) == set(index_variables(WAVE_IN.read_text()))
+
+
+def test_every_var_is_listed_at_the_top_of_wave_in_with_its_meaning():
+    """wave.in's list is complete: every -var of the pipeline and of a run by hand is declared
+    there with a comment; the parts declare none of their own."""
+    from seawall.run.wave_vars import LAMMPS_VAR_NAMES
+
+    listed = {line.split()[1]: line.partition("#")[2].strip()
+              for line in WAVE_IN.read_text().splitlines()
+              if line.startswith("variable ") and line.split()[2] == "index"}
+    assert set(LAMMPS_VAR_NAMES) <= set(listed)
+    assert [name for name, meaning in listed.items() if not meaning] == []
+    for part in PARTS.glob("*.in"):
+        assert index_variables(part.read_text()) == [], part.name
+
+
+@pytest.mark.parametrize("name,value,rule", BAD_VARS, ids=[f"{n}={v}" for n, v, _ in BAD_VARS])
+def test_a_bad_var_stops_wave_in_with_one_line_naming_it(tmp_path, name, value, rule):
+    from seawall.run.guards import first_error_line
+    from seawall.run.lammps import LammpsError
+
+    with pytest.raises(LammpsError) as info:
+        by_hand(tmp_path, {"run_steps": 0, name: value}, timeout=60)
+    assert info.value.returncode == 1
+    log = (tmp_path / "log.lammps").read_text()
+    line = first_error_line(log)
+    assert line is not None and line.startswith(f"ERROR: wave.in: {name} = {value} must be "), line
+    assert rule in line, line
+    assert [x for x in log.splitlines() if x.startswith("ERROR")] == [line]  # one line
+    assert "Created" not in log  # stopped before the box and the atoms
+
+
+def checks_only(dest: Path) -> Path:
+    """wave.in up to its checks (its own -var list, then wave/checks.in), in a run-directory
+    layout: what a scene's values meet before anything else runs."""
+    head = WAVE_IN.read_text().split("include ${wavedir}/checks.in", 1)[0]
+    run_dir_layout(dest)
+    script = dest / "checks_only.in"
+    script.write_text(head + "include ${wavedir}/checks.in\nprint 'wave.in: all checks passed'\n")
+    return script
+
+
+@pytest.mark.parametrize("scene_file", sorted(p.name for p in SCENES.glob("*.toml")))
+def test_no_check_fires_on_a_shipped_scene(tmp_path, scene_file):
+    scene = load_scene(SCENES / scene_file)
+    run_lammps(input=checks_only(tmp_path), cwd=tmp_path, np=1, timeout=60,
+               variables={**lammps_vars(scene), "wavedir": "wave"})
+    log = (tmp_path / "log.lammps").read_text()
+    assert "\nwave.in: all checks passed" in log
+    assert not [x for x in log.splitlines() if x.startswith("ERROR")]
+
+
+def test_no_check_fires_on_wave_in_s_own_defaults(tmp_path):
+    run_lammps(input=checks_only(tmp_path), cwd=tmp_path, np=1, timeout=60,
+               variables={"wavedir": "wave"})
+    assert "\nwave.in: all checks passed" in (tmp_path / "log.lammps").read_text()
