@@ -25,13 +25,15 @@ def test_exit_reason_names_the_signal(code, text):
     assert exit_reason(code) == text
 
 
-def test_wave_in_is_told_where_its_parts_are_from_any_working_directory(tmp_path):
-    cmd = lammps_command(input=wave_input(), ranks=1)
+def test_wave_in_run_from_elsewhere_is_told_where_its_parts_are(tmp_path):
     parts = wave_input().parent / "wave"
-    if parts.is_dir():
-        assert cmd[cmd.index("wavedir") + 1] == str(parts)
-    else:
-        assert "wavedir" not in cmd
+    assert parts.is_dir()
+    cmd = lammps_command(input=wave_input(), ranks=1, cwd=tmp_path)
+    assert cmd[cmd.index("wavedir") + 1] == str(parts)
+    # in place (by hand from the checkout, a run directory's copy) it keeps what it is given
+    assert "wavedir" not in lammps_command(input=wave_input(), ranks=1, cwd=wave_input().parents[1])
+    cmd = lammps_command(input=wave_input(), ranks=1, cwd=tmp_path, variables={"wavedir": "w"})
+    assert cmd[cmd.index("wavedir") + 1] == "w"
     other = tmp_path / "other.in"
     other.write_text("")
     assert "wavedir" not in lammps_command(input=other, ranks=1)

@@ -46,9 +46,9 @@ def start_and_kill(scene, run_dir: Path, t_kill: float) -> float:
     group: mpirun/lmp and its children) once log.lammps shows t >= t_kill. Returns that t."""
     run_dir.mkdir(parents=True)
     write_run_json(scene, run_dir)
-    copy_inputs(RunDir(run_dir))
+    parts = copy_inputs(RunDir(run_dir))
     cmd = lammps_command(input=(run_dir / "wave.in").resolve(), ranks=scene.run.ranks,
-                         variables=lammps_vars(scene))
+                         variables={**lammps_vars(scene), **parts}, cwd=run_dir)
     with open(run_dir / "lammps.out", "w") as out:
         proc = subprocess.Popen(cmd, cwd=run_dir, env=lammps_env(), stdout=out,
                                 stderr=subprocess.STDOUT, start_new_session=True)

@@ -54,18 +54,22 @@ def tail(path: Path, lines: int = LOG_TAIL_LINES) -> str:
 
 def lammps_command(*, input: Path, ranks: int = 1,
                    variables: Mapping[str, object] | None = None, log: str = LOG,
-                   screen: bool = True) -> list[str]:
+                   screen: bool = True, cwd: Path | None = None) -> list[str]:
     """The argv of one LAMMPS run (mpirun only when ranks > 1).
 
-    An input with include parts beside it (wave.in and its wave/ folder) is told where they
-    are (``-var wavedir``, absolute), so that it runs from any working directory."""
+    wave.in run from outside the working directory `cwd` (a test, a study) is told where its
+    include parts are (``-var wavedir``, absolute) unless `variables` says; run in place (by
+    hand from the checkout, or its copy in a run directory with ``wavedir wave``) it uses
+    what it is given."""
     cmd = [executable("mpirun"), "-np", str(ranks)] if ranks > 1 else []
     cmd += [executable("lmp"), "-in", str(input), "-log", log, "-nocite"]
     if not screen:
         cmd += ["-screen", "none"]
     variables = dict(variables or {})
-    parts = Path(input).resolve().parent / WAVE_PARTS
-    if parts.is_dir() and Path(input).name == WAVE_IN:
+    source = Path(input).resolve()
+    parts = source.parent / WAVE_PARTS
+    here = Path.cwd() if cwd is None else Path(cwd)
+    if source.name == WAVE_IN and parts.is_dir() and not source.is_relative_to(here.resolve()):
         variables.setdefault("wavedir", str(parts))
     for name, value in variables.items():
         cmd += ["-var", str(name), str(value)]
@@ -96,7 +100,8 @@ def run_lammps(*, input: Path | str, cwd: Path | str, ranks: int = 1,
     """
     cwd = Path(cwd)
     cwd.mkdir(parents=True, exist_ok=True)
-    cmd = lammps_command(input=Path(input).resolve(), ranks=ranks, variables=variables, log=log)
+    cmd = lammps_command(input=Path(input).resolve(), ranks=ranks, variables=variables, log=log,
+                         cwd=cwd)
     start = time.perf_counter()
     # line-buffered: after a kill the screen copy ends where LAMMPS' log does
     out = open(cwd / stdout_file, "w", buffering=1) if stdout_file else None

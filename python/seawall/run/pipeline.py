@@ -96,18 +96,20 @@ class RunResult:
     budget: Budget | None = None
 
 
-def copy_inputs(run_dir: RunDir) -> None:
+def copy_inputs(run_dir: RunDir) -> dict[str, str]:
     """Copy inputs/wave.in and its include parts (inputs/wave/*.in) into the run directory
-    (as wave.in and wave/; seawall.run.lammps points the copy at its parts).
+    as wave.in and wave/; returns the -var that points the copy at its parts.
 
     LAMMPS reads its input lazily, line by line: a private copy means that editing inputs/
     during a long run cannot derail it, and the run keeps its exact input."""
     shutil.copyfile(wave_input(), run_dir.wave_in)
     parts = wave_input().parent / WAVE_PARTS
-    if parts.is_dir():
-        (run_dir / WAVE_PARTS).mkdir(exist_ok=True)
-        for part in sorted(parts.glob("*.in")):
-            shutil.copyfile(part, run_dir / WAVE_PARTS / part.name)
+    if not parts.is_dir():
+        return {}
+    (run_dir / WAVE_PARTS).mkdir(exist_ok=True)
+    for part in sorted(parts.glob("*.in")):
+        shutil.copyfile(part, run_dir / WAVE_PARTS / part.name)
+    return {"wavedir": WAVE_PARTS}
 
 
 def run_scene(scene: Scene, run_dir: Path | str, *, ranks: int | None = None,
@@ -146,8 +148,8 @@ def run_scene(scene: Scene, run_dir: Path | str, *, ranks: int | None = None,
         meta = run_metadata(scene)
         meta["budget"] = dataclasses.asdict(budget)
         rd.write_meta(meta)
-        copy_inputs(rd)
-        result = _run_wave(rd, ranks, lammps_vars(scene), progress, timeout)
+        parts = copy_inputs(rd)
+        result = _run_wave(rd, ranks, {**lammps_vars(scene), **parts}, progress, timeout)
         mark_finished(rd, int(budget.steps))
     return RunResult(run_dir=rd.path, lammps=result, budget=budget)
 
@@ -186,6 +188,8 @@ def resume_run(run_dir: Path | str, *, ranks: int | None = None, oversubscribe: 
             ranks = check_ranks(meta.ranks, oversubscribe=oversubscribe, what="run.ranks")
         raw, info = prepare_resume(rd.path)
         variables = {**raw["lammps_vars"], "restart": info.path.name}
+        if (rd / WAVE_PARTS).is_dir():
+            variables["wavedir"] = WAVE_PARTS
         result = _run_wave(rd, ranks, variables, progress, timeout)
         mark_finished(rd, int(meta.derived.get("n_steps", 0)))
     return RunResult(run_dir=rd.path, lammps=result)

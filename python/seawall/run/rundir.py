@@ -5,7 +5,7 @@ reduce, plot, resume or audit a run::
 
     run.json           the resolved scene, derived SI numbers, the -var values given to
                        wave.in, versions (packages, plugin hash, git revision), resumes
-    wave.in, wave_*.in the copy of inputs/wave.in (and its include parts) this run executed
+    wave.in, wave/*.in the copy of inputs/wave.in and its include parts this run executed
     resolved.vars      every value wave.in actually used
     log.lammps, lammps.out          LAMMPS' log and screen output (.1, .2, ... kept on resume)
     dump.wall.lammpstrj (or dump.wall.bin), dump.snap.lammpstrj, dump.gauge.lammpstrj
