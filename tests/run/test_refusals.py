@@ -110,6 +110,18 @@ def test_a_run_too_large_for_the_machine_is_refused_with_the_dx_that_fits(tmp_pa
     assert "more than the limit of 100" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("option, value, text", [
+    ("--t-end", "1e6", "time.t_end = 1000000.0: needs 4.01655e+10 steps"),
+    ("--dx", "1e-320", "resolution.dx = 1e-320: must be >= 1e-06 m"),
+    ("--dx", "1e-5", "t_end must be <= 16.9196 s")])
+def test_lengths_and_spacings_lammps_cannot_run_are_refused(tmp_path, capsys, option, value,
+                                                            text):
+    assert main(["run", PAPER, option, value, "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert text in err and "Traceback" not in err
+    assert not (tmp_path / "run").exists()
+
+
 def test_a_live_run_holds_its_directory(tmp_path, capsys):
     out = tmp_path / "run"
     with RunDir(out).lock():

@@ -391,6 +391,11 @@ def test_paddle_by_wave_height_and_period_uses_biesel_and_dispersion():
     ({"output.gauges": [20.0]}, "output.gauges", "between the paddle's excursion"),
     ({"output.gauges": [6.0, 3.0]}, "output.gauges", "must increase"),
     ({"output.gauge_rate": 1e6}, "output.gauge_rate", "at most one per step"),
+    # a stroke that cannot be computed is a problem, not a crash
+    ({"paddle.period": 1e-200}, "geometry.x_left", "it cannot be computed"),
+    ({"geometry.x0": "x"}, "geometry.x0", "must be a number"),
+    ({"time.t_end": 1e9}, "time.t_end", "more than the 2,147,483,647 LAMMPS runs at once"),
+    ({"resolution.dx": 1e-7}, "resolution.dx", "must be >= 1e-06 m"),
 ])
 def test_bad_wave_paddle_and_gauges_are_named(changes, field, words):
     s = load_scene(SCENES / "flume_biesel.toml")

@@ -55,7 +55,10 @@ def piston_height_to_stroke(k: float, depth: float) -> float:
     """Biesel transfer function of a piston wavemaker: H / S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh),
     S the full stroke (twice the piston amplitude)."""
     kh2 = 2.0 * k * depth
-    return 2.0 * (math.cosh(kh2) - 1.0) / (math.sinh(kh2) + kh2)
+    if kh2 <= 20.0:
+        return 2.0 * (math.cosh(kh2) - 1.0) / (math.sinh(kh2) + kh2)
+    e = math.exp(-kh2)  # the same ratio over e^(2kh)/2: no overflow in deep water (-> 2)
+    return 2.0 * (1.0 - 2.0 * e + e * e) / (1.0 - e * e + 2.0 * kh2 * e)
 
 
 def piston_stroke(height: float, period: float, depth: float, g: float = STANDARD_GRAVITY) -> float:

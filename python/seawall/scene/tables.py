@@ -34,6 +34,9 @@ def read_toml(path: Path) -> dict[str, Any]:
     except tomllib.TOMLDecodeError as err:
         raise SceneError([Problem("<toml>", str(path), f"not valid TOML: {err}")],
                          source=str(path)) from None
+    except UnicodeDecodeError as err:
+        raise SceneError([Problem("<toml>", str(path), f"not a text (TOML) file: {err}")],
+                         source=str(path)) from None
 
 
 def read_tables(d: Mapping[str, Any]) -> tuple[dict[str, Any], list[Problem]]:

@@ -44,7 +44,12 @@ class _Checks:
         """Report `name` with `rule` unless ok(); skip if name or a dependency is bad."""
         if any(n in self.bad or n not in self.val for n in (name, *deps)):
             return
-        if not ok():
+        try:
+            passed = ok()
+        except (ArithmeticError, ValueError) as err:  # e.g. a stroke that overflows
+            self.add(name, self.val[name], f"{rule} (it cannot be computed: {err})")
+            return
+        if not passed:
             self.add(name, self.val[name], rule)
 
     def positive(self, *names: str) -> None:
@@ -148,8 +153,16 @@ def _fluid(c: _Checks) -> None:
     c.check("fluid.g", lambda: 0.0 < v("fluid.g") <= 100.0, "must be in (0, 100] m/s^2")
 
 
+MIN_DX = 1e-6
+"""m: the smallest particle spacing; below it water is no weakly compressible continuum of
+this model, and the step count leaves what LAMMPS can run."""
+MAX_STEPS = 2**31 - 1
+"""The most steps LAMMPS runs in one `run` command (its MAXSMALLINT)."""
+
+
 def _resolution(c: _Checks) -> None:
-    c.positive("resolution.dx")
+    c.check("resolution.dx", lambda: c.val["resolution.dx"] >= MIN_DX,
+            f"must be >= {MIN_DX:g} m")
     c.check("resolution.h_over_dx", lambda: 1.0 <= c.val["resolution.h_over_dx"] <= 3.0,
             "must be in [1, 3] (h/dx; kernel support 2h must hold enough neighbours)")
 
@@ -254,8 +267,8 @@ def _amplitude_deps(c: _Checks) -> tuple[str, ...]:
         return ()
     if not c.by_waves:
         return ("paddle.amplitude",)
-    return ("paddle.wave_height", "paddle.period", "geometry.slope", "geometry.x_toe",
-            "geometry.ds", "geometry.L", "fluid.g")
+    return ("paddle.wave_height", "paddle.period", "geometry.x0", "geometry.slope",
+            "geometry.x_toe", "geometry.ds", "geometry.L", "fluid.g")
 
 
 def _tank(c: _Checks) -> None:
@@ -369,6 +382,10 @@ def _rates(c: _Checks) -> None:
         return physics.cfl_time_step(v("resolution.h_over_dx") * v("resolution.dx"), c0,
                                      v("fluid.v_max"), v("time.cfl"))
 
+    c.check("time.t_end", lambda: v("time.t_end") <= MAX_STEPS * dt(),
+            f"needs {_fmt(lambda: v('time.t_end') / dt())} steps of dt = {_fmt(dt)} s, more "
+            f"than the {MAX_STEPS:,} LAMMPS runs at once: t_end must be <= "
+            f"{_fmt(lambda: MAX_STEPS * dt())} s", *dt_deps)
     rate_rule = (f"must be in [1/t_end, 1/dt] = [{_fmt(lambda: 1.0 / v('time.t_end'))}, "
                  f"{_fmt(lambda: 1.0 / dt())}] Hz (at least one sample per run, at most one per "
                  "step)")
