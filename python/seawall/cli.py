@@ -20,10 +20,7 @@ def _load(path: str):
         raise InputError(f"scene {p} is a folder, not a scene file (TOML)")
     if not p.is_file():
         raise MissingFile(f"scene file {p} not found")
-    try:
-        return load_scene(p)
-    except UnicodeDecodeError as err:
-        raise InputError(f"scene {p} is not a text (TOML) file: {err}") from None
+    return load_scene(p)
 
 
 def _scene_with_overrides(args) -> "object":
