@@ -530,12 +530,12 @@ def test_reduce_run_in_two_processes_matches_serial(tmp_path):
 
 
 def test_wall_dump_columns_of_wave_in_reduce_like_the_snapshot_columns(tmp_path):
-    """wave.in's near-wall dump (WALL_COLUMNS) and a dump with every column give the same
+    """wave.in's near-wall dump (WALL_COLUMNS, in its output part) and a dump with every column give the same
     pressures: the reader picks the columns by name."""
     import re
 
-    wave_in = (ROOT / "inputs" / "wave.in").read_text()
-    (line,) = re.findall(r"^dump +wall .*$", wave_in, re.M)
+    output_in = (ROOT / "inputs" / "wave" / "output.in").read_text()
+    (line,) = re.findall(r"^dump +wall .*$", output_in, re.M)
     assert tuple(line.split()[6:]) == WALL_COLUMNS
     atoms = lattice(n_columns=4)
     out = {}

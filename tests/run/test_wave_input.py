@@ -185,7 +185,7 @@ def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
 # paper scene at dx 0.1 m: x0 1.6, A 0.5, L 20, ds 3, still water at 4 m, h 0.13 m, tend 40)
 BAD_VARS = [
     ("dx", "0", "must be >= 1e-06 m"), ("dx", "-0.1", "must be >= 1e-06 m"),
-    ("dx", "1e-320", "must be >= 1e-06 m"),
+    ("dx", "1e-7", "must be >= 1e-06 m"),
     ("hfac", "0.5", "must be in [1, 3]"),
     ("L", "0", "must be > 0 m"), ("L", "0.4", "must be > A = 0.5 m"),
     ("slope", "-0.05", "must be in [0, 1]"),
