@@ -101,6 +101,6 @@ def test_bad_lengths_rejected(bad):
 
 def test_bad_names_and_dims_rejected():
     with pytest.raises(ValueError, match="kernel must be one of"):
-        kernels.kernel_w("wendland", 0.1, H)
+        kernels.kernel_w("gaussian", 0.1, H)
     with pytest.raises(ValueError, match="dim must be 2 or 3"):
         kernels.lucy(0.1, 0.05, dim=1)

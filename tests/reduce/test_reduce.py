@@ -357,7 +357,7 @@ def test_kernel_sum_matches_brute_force(tmp_path):
 
 @pytest.mark.parametrize("kw,match", [
     ({"rho0": 0.0}, "rho0"), ({"c0": -1.0}, "c0"), ({"h": float("nan")}, "h must"),
-    ({"mass": 0}, "mass"), ({"dt": -1e-4}, "dt"), ({"kernel": "wendland"}, "kernel"),
+    ({"mass": 0}, "mass"), ({"dt": -1e-4}, "dt"), ({"kernel": "gaussian"}, "kernel"),
     ({"alpha_cut": 0.5}, r"alpha_cut must lie in \[1, 4\]"), ({"alpha_cut": 5}, "alpha_cut"),
     ({"gamma": 0.0}, r"gamma must lie in \[1, 15\]"), ({"g": -9.81}, "g must lie"),
     ({"wet_threshold": 0.0}, r"wet_threshold must lie in \(0, 1\)"),

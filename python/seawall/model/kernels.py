@@ -1,6 +1,6 @@
 """SPH smoothing kernels W(r) and dW/dr, vectorised, in 2D and 3D.
 
-Two kernels, both with compact support 2h (h the smoothing length of run.json):
+Three kernels, all with compact support 2h (h the smoothing length of run.json):
 
 * Lucy (1977), exactly as LAMMPS ``pair sph/taitwater`` (and ``sph/rhosum``, ``fix sph``)
   evaluates it.  LAMMPS' pair coefficient ``h`` is the *support radius* (the cutoff), called
@@ -21,6 +21,10 @@ Two kernels, both with compact support 2h (h the smoothing length of run.json):
   A_n = 15/(7 pi h^2) in 2D and 3/(2 pi h^3) in 3D.  (Eq. (2) with A_n = 10/(7 pi h^2) taken
   literally integrates to 2/3.)  The kernel is the same function as the textbook M4 spline.
 
+* Wendland C2 (Wendland 1995; the default kernel of DualSPHysics), as our pair sph/wcsph
+  evaluates it: with q = r/h < 2, W = A (1 - q/2)^4 (2q + 1), A = 7/(4 pi h^2) (2D),
+  21/(16 pi h^3) (3D); dW/dr = -5 A q (1 - q/2)^3 / h.
+
 All functions accept array-like r [m] and return float arrays of W [1/m^dim] or
 dW/dr [1/m^(dim+1)]; W and dW/dr are exactly 0 for r >= support.
 """
@@ -31,7 +35,7 @@ import math
 
 import numpy as np
 
-KERNEL_NAMES = ("lucy", "cubic")
+KERNEL_NAMES = ("lucy", "cubic", "wendland")
 
 #: LAMMPS pair sph/taitwater derivative constants (wfd = dW/dr / r times hc^6 or hc^7).
 LAMMPS_LUCY_WFD_2D = 19.098593171027440292
@@ -107,8 +111,32 @@ def cubic_spline_dr(r, h: float, dim: int = 2):
     return norm * np.where(q < 1.0, inner, outer) / h
 
 
+def wendland_norm(h: float, dim: int = 2) -> float:
+    """A of the Wendland C2 kernel with smoothing length h [1/m^dim]."""
+    h = _check_length("h", h)
+    if _check_dim(dim) == 2:
+        return 7.0 / (4.0 * math.pi * h * h)
+    return 21.0 / (16.0 * math.pi * h ** 3)
+
+
+def wendland(r, h: float, dim: int = 2):
+    """Wendland C2 W(r) with smoothing length h, q = r/h, support 2h [1/m^dim]."""
+    norm = wendland_norm(h, dim)
+    q = np.abs(np.asarray(r, dtype=float)) / h
+    t = np.maximum(1.0 - 0.5 * q, 0.0)
+    return norm * t ** 4 * (2.0 * q + 1.0)
+
+
+def wendland_dr(r, h: float, dim: int = 2):
+    """dW/dr of the Wendland C2 kernel [1/m^(dim+1)]."""
+    norm = wendland_norm(h, dim)
+    q = np.abs(np.asarray(r, dtype=float)) / h
+    t = np.maximum(1.0 - 0.5 * q, 0.0)
+    return -5.0 * norm * q * t ** 3 / h
+
+
 def support_radius(h: float) -> float:
-    """Support radius of both kernels for smoothing length h: 2h [m] (= LAMMPS cutoff)."""
+    """Support radius of the kernels for smoothing length h: 2h [m] (= LAMMPS cutoff)."""
     return 2.0 * _check_length("h", h)
 
 
@@ -119,14 +147,16 @@ def check_kernel_name(kernel: str) -> str:
 
 
 def kernel_w(kernel: str, r, h: float, dim: int = 2):
-    """W(r) of the named kernel for smoothing length h (support 2h for both) [1/m^dim]."""
-    if check_kernel_name(kernel) == "lucy":
+    """W(r) of the named kernel for smoothing length h (support 2h for all) [1/m^dim]."""
+    name = check_kernel_name(kernel)
+    if name == "lucy":
         return lucy(r, support_radius(h), dim)
-    return cubic_spline(r, h, dim)
+    return (cubic_spline if name == "cubic" else wendland)(r, h, dim)
 
 
 def kernel_dr(kernel: str, r, h: float, dim: int = 2):
     """dW/dr of the named kernel for smoothing length h (support 2h) [1/m^(dim+1)]."""
-    if check_kernel_name(kernel) == "lucy":
+    name = check_kernel_name(kernel)
+    if name == "lucy":
         return lucy_dr(r, support_radius(h), dim)
-    return cubic_spline_dr(r, h, dim)
+    return (cubic_spline_dr if name == "cubic" else wendland_dr)(r, h, dim)

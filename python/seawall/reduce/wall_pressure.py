@@ -51,7 +51,7 @@ from MDAnalysis.analysis.results import ResultsGroup
 
 from seawall.io.dump import DumpCorruptError, LammpsDump
 from seawall.io.results import wall_units
-from seawall.model.kernels import check_kernel_name, kernel_w, support_radius
+from seawall.model.kernels import KERNEL_NAMES, check_kernel_name, kernel_w, support_radius
 from seawall.model.physics import STANDARD_GRAVITY, tait_pressure
 from seawall.reduce.checks import finite, positive
 from seawall.scene.geometry import FLUID
@@ -155,7 +155,7 @@ class WallPressure(AnalysisBase):
         try:
             self.kernel = check_kernel_name(kernel)
         except ValueError:
-            raise ValueError(f"kernel must be 'lucy' or 'cubic', got {kernel!r}") from None
+            raise ValueError(f"kernel must be one of {', '.join(KERNEL_NAMES)}, got {kernel!r}") from None
         self.alpha_cut = finite("alpha_cut", alpha_cut, "1")
         if not 1.0 <= self.alpha_cut <= 4.0:
             raise ValueError(f"alpha_cut must lie in [1, 4] (2 = half support), got {alpha_cut!r}")

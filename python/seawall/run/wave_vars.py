@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from seawall.run.rundir import WALL_DUMP_FILES
 from seawall.scene import Scene, derived, paddle_motion
+from seawall.scene.schemes import SCHEMES, pair_style
 
 LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
@@ -52,7 +53,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "fill": g.fill_length if g.fill_length is not None else g.L,
         "adami": 1 if scene.walls.treatment == "lj+adami" else 0,
         "vmax": f.v_max,  # design speed: with c0 the Mach number of the run guard's bounds
-        "pairsph": {"lucy": "sph/taitwater", "cubic": "sph/taitwater/cubic"}[r.kernel],
+        "pairsph": pair_style(SCHEMES[scene.scheme.name].pair, r.kernel),
         "gauge_every": d["gauge_every"],
         "walldump": WALL_DUMP_FILES[scene.output.wall_dump],
         # atom-style condition of the gauge bands, one word (wave.in's gauge dump group)

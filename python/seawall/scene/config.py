@@ -16,8 +16,9 @@ from pathlib import Path
 from typing import Any
 
 from seawall.scene.problems import Problem, SceneError
+from seawall.scene.schemes import SCHEMED, SCHEMES
 from seawall.scene.sections import (SECTIONS, Fluid, Geometry, Guard, Output, PaddleLaw,
-                                    Resolution, Run, Time, Walls)
+                                    Resolution, Run, SchemeChoice, Time, Walls)
 from seawall.scene.tables import apply_changes, read_tables, read_toml
 from seawall.scene.validate import validate
 
@@ -30,7 +31,9 @@ class Scene:
     directly (it validates in ``__post_init__`` and raises :class:`SceneError`).
 
     ``paddle`` is None for a scene without a wavemaker (then the paddle column at x0 is a
-    fixed wall).
+    fixed wall).  The numerical fields the scene leaves out (schemes.SCHEMED) hold its
+    scheme's values once it is built; ``defaulted`` names them, and :meth:`to_dict` leaves
+    them out, so that another scheme (``replace({"scheme.name": ...})``) supplies its own.
     """
 
     name: str
@@ -43,10 +46,12 @@ class Scene:
     paddle: PaddleLaw | None = None
     walls: Walls = field(default_factory=Walls)
     guard: Guard = field(default_factory=Guard)
+    scheme: SchemeChoice = field(default_factory=SchemeChoice)
     run: Run = field(default_factory=Run)
+    defaulted: frozenset = field(init=False, repr=False, default=frozenset())
 
     def __post_init__(self):
-        problems = validate(self)
+        problems = _take_scheme(self) or validate(self)
         if problems:
             raise SceneError(problems, scene=self.name if isinstance(self.name, str) else None)
 
@@ -61,7 +66,8 @@ class Scene:
                 continue
             out[sec] = {f.name: list(v) if isinstance(v, tuple) else v
                         for f in dataclasses.fields(obj)
-                        if (v := getattr(obj, f.name)) is not None}
+                        if (v := getattr(obj, f.name)) is not None
+                        and f"{sec}.{f.name}" not in self.defaulted}
         return out
 
     def replace(self, changes: Mapping[str, Any] | None = None, /, **kw: Any) -> "Scene":
@@ -78,6 +84,25 @@ class Scene:
         if problems:
             raise SceneError(problems, scene=self.name)
         return scene_from_dict(d)
+
+
+def _take_scheme(scene: Scene) -> list[Problem]:
+    """Fill the numerical fields `scene` leaves out (None) from its scheme, in place (the
+    frozen sections are replaced by copies); the problem of an unknown scheme name."""
+    choice = scene.scheme
+    if not isinstance(choice, SchemeChoice) or choice.name not in SCHEMES:
+        name = getattr(choice, "name", choice)
+        return [Problem("scheme.name", name, f"must be one of {', '.join(map(repr, SCHEMES))}")]
+    values = SCHEMES[choice.name]
+    defaulted = []
+    for dotted, attr in SCHEMED.items():
+        sec, key = dotted.split(".")
+        obj = getattr(scene, sec)
+        if isinstance(obj, SECTIONS[sec]) and getattr(obj, key) is None:
+            object.__setattr__(scene, sec, dataclasses.replace(obj, **{key: getattr(values, attr)}))
+            defaulted.append(dotted)
+    object.__setattr__(scene, "defaulted", frozenset(defaulted))
+    return []
 
 
 def with_overrides(scene: Scene, changes: Mapping[str, Any] | None = None, /,

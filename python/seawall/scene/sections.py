@@ -11,6 +11,7 @@ A scene file (``inputs/scenes/*.toml``) is a few top keys and these tables::
     [time]      end time, CFL number                                 (Time)
     [output]    wall probes, snapshots, restarts, thermo, gauges     (Output)
     [guard]     the run guard's speed bound -- optional              (Guard)
+    [scheme]    the numerical scheme by name, and overrides -- optional (SchemeChoice)
     [run]       MPI ranks -- optional                                (Run)
 
 Everything is SI (m, s, kg, Pa).  Coordinates (the contract shared with inputs/wave.in and
@@ -29,6 +30,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from seawall.model import physics
+from seawall.scene.schemes import DEFAULT_SCHEME, SCHEMES
 
 TAIT_GAMMA = 7.0
 """The only Tait exponent LAMMPS' pair sph/taitwater supports (it hard-codes 7)."""
@@ -116,13 +118,15 @@ class Fluid(_Section):
     c0     optional sound-speed override [m/s]; when given it wins and mach = v_max / c0.
     alpha  Monaghan artificial viscosity coefficient [-] (LAMMPS ``visc``).
     g      gravitational acceleration [m/s^2], pointing to -y.
+
+    mach and alpha are numerics: left out, they are the scheme's ([scheme], schemes.py).
     """
 
     v_max: float = num("m/s", "expected peak flow speed; c0 = v_max / mach")
-    alpha: float = num("-", "Monaghan artificial viscosity alpha")
+    alpha: float = num("-", "Monaghan artificial viscosity alpha (default: the scheme's)", None)
     rho0: float = num("kg/m^3", "reference density", 1000.0)
     gamma: float = num("-", "Tait exponent (must be 7)", TAIT_GAMMA)
-    mach: float = num("-", "Mach number v_max / c0", 0.1)
+    mach: float = num("-", "Mach number v_max / c0 (default: the scheme's)", None)
     c0: float | None = num("m/s", "sound-speed override (wins over mach)", None, "float?")
     g: float = num("m/s^2", "gravitational acceleration", physics.STANDARD_GRAVITY)
 
@@ -133,15 +137,18 @@ class Resolution(_Section):
 
     dx         initial particle spacing [m] (fluid lattice).
     h_over_dx  smoothing length h / dx [-]; paper convention: the kernel support is 2h.
-    kernel     "lucy" (LAMMPS' stock pair sph/taitwater) or "cubic" (the paper's eq. 2
-               spline, pair sph/taitwater/cubic of our plugin); both have support 2h.  The
-               reducer's probe kernel follows it.
+    kernel     "lucy" (LAMMPS' stock kernel), "cubic" (the paper's eq. 2 spline) or
+               "wendland" (Wendland C2; pair sph/wcsph schemes only); all have support 2h.
+               The reducer's probe kernel follows it.
+
+    h_over_dx and kernel are numerics: left out, they are the scheme's ([scheme]).
     """
 
     dx: float = num("m", "initial particle spacing")
-    h_over_dx: float = num("-", "smoothing length h / dx (kernel support 2h)", 1.3)
-    kernel: str = num("-", "SPH kernel: lucy (stock) or cubic (eq. 2)", "lucy",
-                      "choice:lucy|cubic")
+    h_over_dx: float = num("-", "smoothing length h / dx, kernel support 2h (default: the "
+                           "scheme's)", None)
+    kernel: str = num("-", "SPH kernel: lucy, cubic (eq. 2) or wendland (default: the "
+                      "scheme's)", None, "choice:lucy|cubic|wendland")
 
 
 @dataclass(**_SECTION)
@@ -188,7 +195,7 @@ class Walls(_Section):
     treatment        "lj" (the paper: LJ line only, no SPH sums with the wall) or "lj+adami":
                      the LJ line plus wall layers on the fluid's lattice that take part in the
                      SPH sums with the Adami, Hu & Adams (2012) wall pressure
-                     (fix sph/wall/pressure).
+                     (fix sph/wall/pressure); left out, the scheme's ([scheme]).
     """
 
     D: float | None = num("m^2/s^2", "strength; default 5 g H_max", None, "float?")
@@ -197,7 +204,7 @@ class Walls(_Section):
     r0_over_dx: float = num("-", "force range r0 / dx", 1.0)
     spacing_over_dx: float = num("-", "boundary particle spacing / dx", 0.5)
     treatment: str = num("-", "wall treatment: lj (paper) or lj+adami (Adami et al. 2012 "
-                         "wall layers)", "lj", "choice:lj|lj+adami")
+                         "wall layers; default: the scheme's)", None, "choice:lj|lj+adami")
 
 
 @dataclass(**_SECTION)
@@ -205,11 +212,12 @@ class Time(_Section):
     """Run length and step.
 
     t_end  simulated time [s].
-    cfl    CFL number [-]; dt = cfl h / (c0 + v_max) (physics.cfl_time_step).
+    cfl    CFL number [-]; dt = cfl h / (c0 + v_max) (physics.cfl_time_step); left out, the
+           scheme's ([scheme]).
     """
 
     t_end: float = num("s", "simulated time")
-    cfl: float = num("-", "CFL number", 0.1)
+    cfl: float = num("-", "CFL number (default: the scheme's)", None)
 
 
 @dataclass(**_SECTION)
@@ -269,6 +277,26 @@ class Guard(_Section):
 
 
 @dataclass(**_SECTION)
+class SchemeChoice(_Section):
+    """The numerical scheme ([scheme]): its name and overrides of its own values.
+
+    name        one of seawall.scene.schemes.SCHEMES (default DEFAULT_SCHEME); it supplies
+                every numerical field the scene leaves out (schemes.SCHEMED).
+    integrator  "sph" (LAMMPS' fix sph) or "pc", "symplectic", "verlet" (fix sph/integrate).
+    diffusion   density diffusion: "none", "molteni" or "fourtakas" (pair sph/wcsph).
+    delta       the diffusion coefficient [-], in (0, 1].
+    """
+
+    name: str = num("-", "numerical scheme (seawall.scene.schemes)", DEFAULT_SCHEME,
+                    "choice:" + "|".join(SCHEMES))
+    integrator: str = num("-", "time integrator (default: the scheme's)", None,
+                          "choice:sph|pc|symplectic|verlet")
+    diffusion: str = num("-", "density diffusion (default: the scheme's)", None,
+                         "choice:none|molteni|fourtakas")
+    delta: float = num("-", "density diffusion coefficient (default: the scheme's)", None)
+
+
+@dataclass(**_SECTION)
 class Run(_Section):
     """How to run: ranks = number of MPI ranks (>= 1)."""
 
@@ -278,9 +306,11 @@ class Run(_Section):
 # Section table name -> class, in TOML order.  "paddle" is the only optional-to-None section.
 SECTIONS: dict[str, type] = {
     "geometry": Geometry, "fluid": Fluid, "resolution": Resolution, "paddle": PaddleLaw,
-    "walls": Walls, "time": Time, "output": Output, "guard": Guard, "run": Run,
+    "walls": Walls, "time": Time, "output": Output, "guard": Guard, "scheme": SchemeChoice,
+    "run": Run,
 }
-DEFAULTED_SECTIONS = {"walls": Walls, "guard": Guard, "run": Run}  # may be absent from a file
+DEFAULTED_SECTIONS = {"walls": Walls, "guard": Guard, "scheme": SchemeChoice,
+                      "run": Run}  # may be absent from a file
 
 
 TOP_KEYS = ("name", "description")

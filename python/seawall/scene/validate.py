@@ -21,6 +21,7 @@ from typing import Any, Callable
 
 from seawall.model import physics, waves
 from seawall.scene.problems import Problem
+from seawall.scene.schemes import SCHEMES
 from seawall.scene.sections import MACH_MAX, SECTIONS, TAIT_GAMMA, TOP_KEYS
 
 __all__ = ["validate"]
@@ -63,7 +64,7 @@ def validate(s) -> list[Problem]:
     c = _Checks()
     _types(c, s)
     for section_rules in (_geometry, _fluid, _resolution, _paddle, _walls, _time, _output, _run,
-                          _guard):
+                          _guard, _scheme):
         section_rules(c)
     for cross_rules in (_tank, _probes, _levels, _spacing, _rates):
         cross_rules(c)
@@ -225,6 +226,19 @@ def _guard(c: _Checks) -> None:
     c.check("guard.speed_over_c0", lambda: 0.0 < c.val["guard.speed_over_c0"] <= 1.0,
             "must be in (0, 1] (a fluid particle at the sound speed c0 is past any WCSPH "
             "model)")
+
+
+def _scheme(c: _Checks) -> None:
+    v = c.val.get
+    c.check("scheme.delta", lambda: 0.0 < v("scheme.delta") <= 1.0, "must be in (0, 1]")
+    if v("scheme.name") not in SCHEMES or SCHEMES[v("scheme.name")].pair != "stock":
+        return
+    why = (f"needs a scheme with pair sph/wcsph (scheme.name = {v('scheme.name')!r} runs "
+           "LAMMPS' sph/taitwater or our sph/taitwater/cubic)")
+    c.check("resolution.kernel", lambda: v("resolution.kernel") != "wendland", "= 'wendland' "
+            + why)
+    c.check("scheme.diffusion", lambda: v("scheme.diffusion") == "none", "other than 'none' "
+            + why)
 
 
 # ---- pass 3: rules between fields ------------------------------------------------------------
