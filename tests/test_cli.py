@@ -50,3 +50,15 @@ def test_validate_offers_every_validation_case():
     (val,) = [a for a in build_parser()._subparsers._group_actions[0].choices["validate"]._actions
               if a.dest == "case"]
     assert set(val.choices) == set(CASES)
+
+
+def test_scheme_option_runs_any_scene_with_another_scheme(tmp_path, capsys):
+    assert main(["vars", PAPER, "--dx", "0.1", "--scheme", "paper"]) == 0
+    words = capsys.readouterr().out.split()
+    assert words[words.index("pairsph") + 1] == "sph/taitwater/cubic"
+    assert main(["prepare", PAPER, "--dx", "0.1", "--scheme", "pc-ddt", "--out",
+                 str(tmp_path)]) == 0
+    meta = json.loads((tmp_path / "run.json").read_text())
+    assert meta["scene"]["scheme"] == {"name": "pc-ddt"} and "alpha" not in meta["scene"]["fluid"]
+    assert main(["run", "--resume", str(tmp_path), "--scheme", "paper"]) == 2
+    assert "--scheme cannot be changed on a resume" in capsys.readouterr().err

@@ -11,6 +11,7 @@ from seawall.errors import InputError, MissingFile, SeawallError
 from seawall.run.budget import Limits
 from seawall.scene import SceneError, load_scene
 from seawall.scene.presets import PRESETS
+from seawall.scene.schemes import SCHEMES
 
 
 def _load(path: str):
@@ -30,6 +31,8 @@ def _scene_with_overrides(args) -> "object":
 
         scene = apply_preset(scene, args.preset)
     changes = {}
+    if getattr(args, "scheme", None) is not None:
+        changes["scheme.name"] = args.scheme
     if args.dx is not None:
         changes["resolution.dx"] = args.dx
     if args.t_end is not None:
@@ -82,7 +85,8 @@ def _resume(args) -> int:
     from seawall.run.rundir import RunDir
 
     clash = [flag for flag, v in (("SCENE", args.scene), ("--dx", args.dx), ("--t-end", args.t_end),
-                                  ("--out", args.out), ("--preset", args.preset)) if v is not None]
+                                  ("--out", args.out), ("--preset", args.preset),
+                                  ("--scheme", args.scheme)) if v is not None]
     if args.overwrite:
         clash.append("--overwrite")
     if clash:
@@ -235,6 +239,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--resume", metavar="RUN_DIR",
                      help="continue a killed run from its newest complete restart file")
     run.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
+    run.add_argument("--scheme", choices=tuple(SCHEMES),
+                     help="numerical scheme (seawall.scene.schemes; overrides scheme.name): "
+                     "its values replace those the scene leaves out")
     run.add_argument("--dx", type=float, help="particle spacing [m] (overrides resolution.dx)")
     run.add_argument("--t-end", type=float, help="simulated time [s] (overrides time.t_end)")
     run.add_argument("--preset", choices=tuple(PRESETS),
@@ -257,6 +264,7 @@ def build_parser() -> argparse.ArgumentParser:
     def scene_options(p):
         p.add_argument("scene", help="scene file (TOML)")
         p.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
+        p.add_argument("--scheme", choices=tuple(SCHEMES), help="numerical scheme")
         p.add_argument("--dx", type=float, help="particle spacing [m]")
         p.add_argument("--t-end", type=float, help="simulated time [s]")
 
