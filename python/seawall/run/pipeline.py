@@ -36,6 +36,12 @@ def run_metadata(scene: Scene) -> dict:
              probe_heights=[float(y) for y in geometry.probe_heights(scene)],
              t_end=scene.time.t_end, kernel=scene.resolution.kernel, dimension=2)
     d["guard"] = guard_settings(scene)  # fix sph/guard's bounds (wave.in's run guard block)
+    s = scene.scheme  # the numerics the run used, the scheme's and the scene's own together
+    d["scheme"] = dict(name=s.name, integrator=s.integrator, diffusion=s.diffusion,
+                       delta=s.delta, kernel=scene.resolution.kernel,
+                       h_over_dx=scene.resolution.h_over_dx, alpha=scene.fluid.alpha,
+                       cfl=scene.time.cfl, mach=d["mach"], walls=scene.walls.treatment,
+                       from_scheme=sorted(scene.defaulted))
     p = scene.paddle
     A, omega = paddle_motion(scene)  # as given, or from the target waves (Biesel)
     d["paddle"] = None if p is None else dict(x0=scene.geometry.x0, amplitude=A,
