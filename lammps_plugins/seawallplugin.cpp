@@ -10,6 +10,7 @@
 #include "fix_wall_sph_lj.h"
 #include "fix_wave_paddle.h"
 #include "pair_sph_taitwater_cubic.h"
+#include "pair_sph_wcsph.h"
 
 using namespace LAMMPS_NS;
 
@@ -35,6 +36,11 @@ static void *sph_wall_pressure_creator(void *lmp, int argc, char **argv)
 static void *sph_taitwater_cubic_creator(void *lmp)
 {
   return new PairSPHTaitwaterCubic(static_cast<LAMMPS *>(lmp));
+}
+
+static void *sph_wcsph_creator(void *lmp)
+{
+  return new PairSPHWCSPH(static_cast<LAMMPS *>(lmp));
 }
 
 static void *sph_guard_creator(void *lmp, int argc, char **argv)
@@ -75,5 +81,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/taitwater/cubic";
   plugin.info = "seawall: WCSPH Tait water (pair sph/taitwater physics) with the cubic spline kernel (eq. 2)";
   plugin.creator.v1 = &sph_taitwater_cubic_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/wcsph";
+  plugin.info = "seawall: WCSPH Tait water, Lucy/cubic/Wendland kernels, density diffusion "
+                "(Molteni & Colagrossi 2009, Fourtakas et al. 2019)";
+  plugin.creator.v1 = &sph_wcsph_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -1,0 +1,584 @@
+/* ----------------------------------------------------------------------
+   pair sph/wcsph
+
+   Weakly compressible SPH with the physics of LAMMPS' pair sph/taitwater
+   (continuity, momentum with Monaghan's artificial viscosity, Tait EOS
+   with gamma = 7 and B = c0^2 rho0 / 7, velocities read from vest), with
+   a choice of kernel
+
+     lucy      W = 5/(pi H^2) (1 + 3q)(1 - q)^3, q = r/H (2D; H = support),
+               exactly sph/taitwater's
+     cubic     the cubic spline of Monaghan & Lattanzio (1985), q = r/h,
+               h = H/2, as pair sph/taitwater/cubic
+     wendland  Wendland C2: W = a_d (1 - q/2)^4 (2q + 1), q = r/h, a_2 =
+               7/(4 pi h^2), a_3 = 21/(16 pi h^3) (DualSPHysics' default)
+
+   and an optional density diffusion term in the continuity equation,
+
+     drho_i/dt += 2 delta h cbar sum_j V_j [(rho_i - rho_j) - rho^H_ij]
+                  (r_ij . grad_i W_ij) / (r_ij^2 + eta^2),   eta = 0.1 h,
+
+   with rho^H_ij = 0 (Molteni & Colagrossi 2009) or the hydrostatic density
+   difference of Fourtakas et al. (2019), taken as the part odd in r_ij of
+   rho0 [(1 + s)^(1/7) - 1], s = rho0 g . r_ij / B, so that the pair term
+   is exactly antisymmetric: sum_i V_i drho_i^diff = 0 to round-off, and
+   the result does not depend on which atom of a pair a list names first.
+
+   One fused pass over the half list does force, drho, desph and the
+   diffusion term. p/rho^2 is computed once per step for owned and ghost
+   atoms (ghost rho is forward-communicated by atom_style sph), kernel and
+   gradient are polynomials in r, and per type-pair constants are set in
+   init_one. The j loop is written without early exits in its arithmetic
+   part so that the compiler can vectorise it; the scatter to j follows.
+------------------------------------------------------------------------- */
+
+#include "pair_sph_wcsph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static constexpr double PI = 3.14159265358979323846;
+
+// odd Taylor coefficients of (1 + s)^(1/7): binom(1/7, k) for k = 1, 3, 5, 7
+static constexpr double A7 = 1.0 / 7.0;
+static constexpr double H1 = A7;
+static constexpr double H3 = A7 * (A7 - 1.0) * (A7 - 2.0) / 6.0;
+static constexpr double H5 = H3 * (A7 - 3.0) * (A7 - 4.0) / 20.0;
+static constexpr double H7 = H5 * (A7 - 5.0) * (A7 - 6.0) / 42.0;
+// the series is used for |s| <= SMAX (truncation below 1e-9 of the term)
+static constexpr double SMAX = 0.1;
+
+static constexpr int NBLOCK = 256;    // neighbours per vectorised block
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp) :
+    Pair(lmp), rho0(nullptr), soundspeed(nullptr), B(nullptr), cut(nullptr), viscosity(nullptr),
+    ddt(nullptr), wcoef(nullptr), hdiff(nullptr), eta2(nullptr), csum(nullptr), rhoH0(nullptr),
+    sH(nullptr), prho(nullptr), nmax_prho(0), want_viscmax(0), viscmax(0.0)
+{
+  if ((atom->esph_flag != 1) || (atom->rho_flag != 1) || (atom->vest_flag != 1))
+    error->all(FLERR, "Pair sph/wcsph needs the atom attributes rho, esph and vest (atom_style sph)");
+  restartinfo = 0;
+  single_enable = 0;
+  kernel_kind = LUCY;
+  diffusion = DIFF_NONE;
+  delta = 0.1;
+  gvec[0] = gvec[1] = gvec[2] = 0.0;
+  gravity_set = 0;
+}
+
+PairSPHWCSPH::~PairSPHWCSPH()
+{
+  memory->destroy(prho);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(cut);
+    memory->destroy(viscosity);
+    memory->destroy(ddt);
+    memory->destroy(wcoef);
+    memory->destroy(hdiff);
+    memory->destroy(eta2);
+    memory->destroy(csum);
+    memory->destroy(rhoH0);
+    memory->destroy(sH);
+    memory->destroy(rho0);
+    memory->destroy(soundspeed);
+    memory->destroy(B);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   kernel and dW/dr / r, support H = 2h (for tests and documentation; the
+   pair loop has the same polynomials inlined)
+------------------------------------------------------------------------- */
+
+double PairSPHWCSPH::kernel(int kind, double r, double support, int dim)
+{
+  if (r >= support) return 0.0;
+  if (kind == LUCY) {
+    const double q = r / support;
+    const double s = (dim == 3) ? 105.0 / (16.0 * PI * support * support * support)
+                                : 5.0 / (PI * support * support);
+    return s * (1.0 + 3.0 * q) * (1.0 - q) * (1.0 - q) * (1.0 - q);
+  }
+  const double h = 0.5 * support;
+  const double q = r / h;
+  if (kind == CUBIC) {
+    const double s = (dim == 3) ? 1.0 / (PI * h * h * h) : 10.0 / (7.0 * PI * h * h);
+    if (q < 1.0) return s * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    return s * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+  }
+  const double a = (dim == 3) ? 21.0 / (16.0 * PI * h * h * h) : 7.0 / (4.0 * PI * h * h);
+  const double w = 1.0 - 0.5 * q;
+  return a * w * w * w * w * (2.0 * q + 1.0);
+}
+
+double PairSPHWCSPH::kernel_gradient_over_r(int kind, double r, double support, int dim)
+{
+  if (r >= support) return 0.0;
+  if (kind == LUCY) {
+    const double d = support - r;
+    const double s2 = support * support;
+    if (dim == 3) return -25.066903536973515383 * d * d / (s2 * s2 * s2 * support);
+    return -19.098593171027440292 * d * d / (s2 * s2 * s2);
+  }
+  const double h = 0.5 * support;
+  const double q = r / h;
+  if (kind == CUBIC) {
+    const double s = (dim == 3) ? 1.0 / (PI * h * h * h) : 10.0 / (7.0 * PI * h * h);
+    if (q < 1.0) return s * (-3.0 + 2.25 * q) / (h * h);
+    return s * (-0.75 * (2.0 - q) * (2.0 - q) / q) / (h * h);
+  }
+  const double a = (dim == 3) ? 21.0 / (16.0 * PI * h * h * h) : 7.0 / (4.0 * PI * h * h);
+  const double w = 1.0 - 0.5 * q;
+  return -5.0 * a * w * w * w / (h * h);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHWCSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // p / rho^2 of every owned and ghost atom, once (ghost rho is current: atom_style sph
+  // forward-communicates it, and fix sph/wall/pressure re-sends what it sets)
+  const int nall = atom->nlocal + atom->nghost;
+  if (atom->nmax > nmax_prho) {
+    nmax_prho = atom->nmax;
+    memory->destroy(prho);
+    memory->create(prho, nmax_prho, "pair:prho");
+  }
+  {
+    const double *rho = atom->rho;
+    const int *type = atom->type;
+    for (int i = 0; i < nall; i++) {
+      const int t = type[i];
+      const double tmp = rho[i] / rho0[t];
+      double fi = tmp * tmp * tmp;
+      prho[i] = B[t] * (fi * fi * tmp - 1.0) / (rho[i] * rho[i]);
+    }
+  }
+
+  viscmax = 0.0;
+  const int newton = force->newton_pair;
+#define SEAWALL_EVAL(K, D)                                                                     \
+  do {                                                                                         \
+    if (evflag) {                                                                              \
+      if (newton) eval<K, D, 1, 1, 0>();                                                       \
+      else eval<K, D, 0, 1, 0>();                                                              \
+    } else if (want_viscmax) {                                                                 \
+      if (newton) eval<K, D, 1, 0, 1>();                                                       \
+      else eval<K, D, 0, 0, 1>();                                                              \
+    } else {                                                                                   \
+      if (newton) eval<K, D, 1, 0, 0>();                                                       \
+      else eval<K, D, 0, 0, 0>();                                                              \
+    }                                                                                          \
+  } while (0)
+#define SEAWALL_EVAL_K(K)                                                                      \
+  do {                                                                                         \
+    if (diffusion == DIFF_NONE) SEAWALL_EVAL(K, DIFF_NONE);                                    \
+    else if (diffusion == DIFF_MOLTENI) SEAWALL_EVAL(K, DIFF_MOLTENI);                         \
+    else SEAWALL_EVAL(K, DIFF_FOURTAKAS);                                                      \
+  } while (0)
+
+  if (kernel_kind == LUCY) SEAWALL_EVAL_K(LUCY);
+  else if (kernel_kind == CUBIC) SEAWALL_EVAL_K(CUBIC);
+  else SEAWALL_EVAL_K(WENDLAND);
+#undef SEAWALL_EVAL_K
+#undef SEAWALL_EVAL
+
+  // with evflag set the viscous maximum is computed too (the ev loop is not the hot path)
+  if (want_viscmax) {
+    double all = 0.0;
+    MPI_Allreduce(&viscmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    viscmax = all;
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSPHWCSPH::eval()
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  const double *rho = atom->rho;
+  double *drho = atom->drho;
+  double *desph = atom->desph;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double *const pr = prho;
+  const double gx = gvec[0], gy = gvec[1], gz = gvec[2];
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  // per-neighbour results of one block of the i atom's list
+  int jidx[NBLOCK];
+  double bfp[NBLOCK], bdj[NBLOCK], bde[NBLOCK];
+  double vm = 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
+    const double rhoi = rho[i];
+    const double pri = pr[i];
+    const double mi = mass[itype];
+    const double *cutsqi = cutsq[itype];
+    const double *cuti = cut[itype];
+    const double *wci = wcoef[itype];
+    const double *visci = viscosity[itype];
+    const double *csumi = csum[itype];
+    const double *hdi = hdiff[itype];
+    const double *eta2i = eta2[itype];
+    const double *rhoHi = rhoH0[itype];
+    const double *sHi = sH[itype];
+    const int *ddti = ddt[itype];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
+
+    for (int j0 = 0; j0 < jnum; j0 += NBLOCK) {
+      // gather the neighbours within the support (scalar: the list has skin atoms)
+      int n = 0;
+      const int j1 = (j0 + NBLOCK < jnum) ? j0 + NBLOCK : jnum;
+      for (int jj = j0; jj < j1; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double delx = xi - x[j][0];
+        const double dely = yi - x[j][1];
+        const double delz = zi - x[j][2];
+        const double rsq = delx * delx + dely * dely + delz * delz;
+        jidx[n] = j;
+        n += (rsq < cutsqi[type[j]]) ? 1 : 0;
+      }
+
+      // the pair terms: straight-line arithmetic on gathered values
+      for (int k = 0; k < n; k++) {
+        const int j = jidx[k];
+        const int jtype = type[j];
+        const double delx = xi - x[j][0];
+        const double dely = yi - x[j][1];
+        const double delz = zi - x[j][2];
+        const double rsq = delx * delx + dely * dely + delz * delz;
+        const double H = cuti[jtype];
+        const double r = std::sqrt(rsq);
+        double wfd;
+        if (KERNEL == LUCY) {
+          const double d = H - r;
+          wfd = wci[jtype] * d * d;
+        } else if (KERNEL == CUBIC) {
+          const double q = 2.0 * r / H;
+          const double t = 2.0 - q;
+          // q < 1: -3 + 9/4 q;  1 <= q < 2: -3/4 (2 - q)^2 / q
+          wfd = wci[jtype] * ((q < 1.0) ? (-3.0 + 2.25 * q) : (-0.75 * t * t / q));
+        } else {
+          const double w = 1.0 - r / H;    // 1 - q/2
+          wfd = wci[jtype] * w * w * w;
+        }
+        const double rhoj = rho[j];
+        const double mj = mass[jtype];
+        const double dvdr = delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) +
+            delz * (vzi - vest[j][2]);
+        // Monaghan (1992) viscosity on approaching pairs, length = support (sph/taitwater's h)
+        const double mu = H * dvdr / (rsq + 0.01 * H * H);
+        const double fvisc =
+            (dvdr < 0.0) ? -visci[jtype] * csumi[jtype] * mu / (rhoi + rhoj) : 0.0;
+        const double fpair = -mi * mj * (pri + pr[j] + fvisc) * wfd;
+        const double de = -0.5 * fpair * dvdr;
+        fxi += delx * fpair;
+        fyi += dely * fpair;
+        fzi += delz * fpair;
+        drhoi += mj * dvdr * wfd;
+        desphi += de;
+        double dj = mi * dvdr * wfd;
+        if (DIFF != DIFF_NONE) {
+          double drh = rhoi - rhoj;
+          if (DIFF == DIFF_FOURTAKAS) {
+            const double s = sHi[jtype] * (gx * delx + gy * dely + gz * delz);
+            const double s2 = s * s;
+            drh -= rhoHi[jtype] * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
+          }
+          const double psi = ddti[jtype] * hdi[jtype] * drh * rsq * wfd / (rsq + eta2i[jtype]);
+          drhoi += psi * mj / rhoj;
+          dj -= psi * mi / rhoi;
+        }
+        if (VISCMAX) {
+          const double a = std::fabs(dvdr) / (rsq + eta2i[jtype]);
+          vm = (a > vm) ? a : vm;
+        }
+        bfp[k] = fpair;
+        bdj[k] = dj;
+        bde[k] = de;
+      }
+
+      // scatter to j
+      for (int k = 0; k < n; k++) {
+        const int j = jidx[k];
+        if (NEWTON || j < nlocal) {
+          const double fpair = bfp[k];
+          f[j][0] -= (xi - x[j][0]) * fpair;
+          f[j][1] -= (yi - x[j][1]) * fpair;
+          f[j][2] -= (zi - x[j][2]) * fpair;
+          drho[j] += bdj[k];
+          desph[j] += bde[k];
+        }
+        if (EVFLAG) {
+          const double delx = xi - x[j][0];
+          const double dely = yi - x[j][1];
+          const double delz = zi - x[j][2];
+          ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, bfp[k], delx, dely, delz);
+          if (want_viscmax) {
+            const double dvdr = delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) +
+                delz * (vzi - vest[j][2]);
+            const double a =
+                std::fabs(dvdr) / (delx * delx + dely * dely + delz * delz + eta2i[type[j]]);
+            vm = (a > vm) ? a : vm;
+          }
+        }
+      }
+    }
+
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+    desph[i] += desphi;
+  }
+  if (VISCMAX || EVFLAG) viscmax = vm;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHWCSPH::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(cut, n + 1, n + 1, "pair:cut");
+  memory->create(viscosity, n + 1, n + 1, "pair:viscosity");
+  memory->create(ddt, n + 1, n + 1, "pair:ddt");
+  memory->create(wcoef, n + 1, n + 1, "pair:wcoef");
+  memory->create(hdiff, n + 1, n + 1, "pair:hdiff");
+  memory->create(eta2, n + 1, n + 1, "pair:eta2");
+  memory->create(csum, n + 1, n + 1, "pair:csum");
+  memory->create(rhoH0, n + 1, n + 1, "pair:rhoH0");
+  memory->create(sH, n + 1, n + 1, "pair:sH");
+  memory->create(rho0, n + 1, "pair:rho0");
+  memory->create(soundspeed, n + 1, "pair:soundspeed");
+  memory->create(B, n + 1, "pair:B");
+  for (int i = 0; i <= n; i++) {
+    rho0[i] = 1.0;    // types without coefficients: finite (unused) p/rho^2
+    soundspeed[i] = B[i] = 0.0;
+    for (int j = 0; j <= n; j++) {
+      setflag[i][j] = 0;
+      cut[i][j] = cutsq[i][j] = viscosity[i][j] = 0.0;
+      wcoef[i][j] = hdiff[i][j] = eta2[i][j] = csum[i][j] = rhoH0[i][j] = sH[i][j] = 0.0;
+      ddt[i][j] = 0;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/wcsph [kernel lucy|cubic|wendland] [diffusion none|molteni|fourtakas]
+                        [delta d] [gravity gx gy gz]
+------------------------------------------------------------------------- */
+
+void PairSPHWCSPH::settings(int narg, char **arg)
+{
+  kernel_kind = LUCY;
+  diffusion = DIFF_NONE;
+  delta = 0.1;
+  gvec[0] = gvec[1] = gvec[2] = 0.0;
+  gravity_set = 0;
+
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "kernel") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Pair style sph/wcsph keyword kernel needs lucy, cubic or wendland");
+      if (strcmp(arg[iarg + 1], "lucy") == 0) kernel_kind = LUCY;
+      else if (strcmp(arg[iarg + 1], "cubic") == 0) kernel_kind = CUBIC;
+      else if (strcmp(arg[iarg + 1], "wendland") == 0) kernel_kind = WENDLAND;
+      else
+        error->all(FLERR, "Pair style sph/wcsph: unknown kernel {} (lucy, cubic or wendland)",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "diffusion") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Pair style sph/wcsph keyword diffusion needs none, molteni or fourtakas");
+      if (strcmp(arg[iarg + 1], "none") == 0) diffusion = DIFF_NONE;
+      else if (strcmp(arg[iarg + 1], "molteni") == 0) diffusion = DIFF_MOLTENI;
+      else if (strcmp(arg[iarg + 1], "fourtakas") == 0) diffusion = DIFF_FOURTAKAS;
+      else
+        error->all(FLERR, "Pair style sph/wcsph: unknown diffusion {} (none, molteni or "
+                   "fourtakas)", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "delta") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Pair style sph/wcsph keyword delta needs a value");
+      delta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (delta <= 0.0 || delta > 1.0)
+        error->all(FLERR, "Pair style sph/wcsph delta = {} must be in (0, 1]", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "gravity") == 0) {
+      if (iarg + 4 > narg)
+        error->all(FLERR, "Pair style sph/wcsph keyword gravity needs gx gy gz [length/time^2]");
+      for (int k = 0; k < 3; k++) gvec[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      gravity_set = 1;
+      iarg += 4;
+    } else {
+      error->all(FLERR, "Pair style sph/wcsph: unknown keyword {}", arg[iarg]);
+    }
+  }
+  if (diffusion == DIFF_FOURTAKAS && !gravity_set)
+    error->all(FLERR, "Pair style sph/wcsph diffusion fourtakas needs keyword gravity gx gy gz "
+               "(the body acceleration of its hydrostatic correction)");
+  if (diffusion != DIFF_FOURTAKAS && gravity_set)
+    error->all(FLERR, "Pair style sph/wcsph: keyword gravity is only used by diffusion fourtakas");
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J rho0 c0 alpha support [ddt yes|no]
+------------------------------------------------------------------------- */
+
+void PairSPHWCSPH::coeff(int narg, char **arg)
+{
+  if (narg != 6 && narg != 8)
+    error->all(FLERR, "Pair sph/wcsph coefficients: I J rho0 [mass/volume] c0 [velocity] alpha "
+               "[-] support [length] [ddt yes|no]; got {} values", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double rho0_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double c0_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double alpha_one = utils::numeric(FLERR, arg[4], false, lmp);
+  const double cut_one = utils::numeric(FLERR, arg[5], false, lmp);
+  if (rho0_one <= 0.0) error->all(FLERR, "Pair sph/wcsph rho0 = {} must be > 0", arg[2]);
+  if (c0_one <= 0.0) error->all(FLERR, "Pair sph/wcsph c0 = {} must be > 0", arg[3]);
+  if (alpha_one < 0.0) error->all(FLERR, "Pair sph/wcsph alpha = {} must be >= 0", arg[4]);
+  if (cut_one <= 0.0) error->all(FLERR, "Pair sph/wcsph support = {} must be > 0", arg[5]);
+  int ddt_one = 1;
+  if (narg == 8) {
+    if (strcmp(arg[6], "ddt") != 0)
+      error->all(FLERR, "Pair sph/wcsph coefficients: unknown keyword {} (ddt yes|no)", arg[6]);
+    ddt_one = utils::logical(FLERR, arg[7], false, lmp);
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    rho0[i] = rho0_one;
+    soundspeed[i] = c0_one;
+    B[i] = c0_one * c0_one * rho0_one / 7.0;
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      viscosity[i][j] = alpha_one;
+      cut[i][j] = cut_one;
+      ddt[i][j] = ddt_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Pair sph/wcsph: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHWCSPH::init_style()
+{
+  neighbor->add_request(this);
+}
+
+double PairSPHWCSPH::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair sph/wcsph: coefficients for types {} {} are not set", i, j);
+  cut[j][i] = cut[i][j];
+  viscosity[j][i] = viscosity[i][j];
+  ddt[j][i] = ddt[i][j];
+
+  const int dim = domain->dimension;
+  const double H = cut[i][j];
+  const double h = 0.5 * H;
+  double w;
+  if (kernel_kind == LUCY) {
+    const double H2 = H * H;
+    w = (dim == 3) ? -25.066903536973515383 / (H2 * H2 * H2 * H)
+                   : -19.098593171027440292 / (H2 * H2 * H2);
+  } else if (kernel_kind == CUBIC) {
+    const double s = (dim == 3) ? 1.0 / (PI * h * h * h) : 10.0 / (7.0 * PI * h * h);
+    w = s / (h * h);
+  } else {
+    const double a = (dim == 3) ? 21.0 / (16.0 * PI * h * h * h) : 7.0 / (4.0 * PI * h * h);
+    w = -5.0 * a / (h * h);
+  }
+  const double cbar = 0.5 * (soundspeed[i] + soundspeed[j]);
+  const double rbar = 0.5 * (rho0[i] + rho0[j]);
+  const double bbar = 0.5 * (B[i] + B[j]);
+  wcoef[i][j] = wcoef[j][i] = w;
+  hdiff[i][j] = hdiff[j][i] = 2.0 * delta * h * cbar;
+  eta2[i][j] = eta2[j][i] = 0.01 * h * h;
+  csum[i][j] = csum[j][i] = soundspeed[i] + soundspeed[j];
+  rhoH0[i][j] = rhoH0[j][i] = rbar;
+  sH[i][j] = sH[j][i] = rbar / bbar;
+
+  if (diffusion == DIFF_FOURTAKAS && ddt[i][j]) {
+    const double g = std::sqrt(gvec[0] * gvec[0] + gvec[1] * gvec[1] + gvec[2] * gvec[2]);
+    const double smax = sH[i][j] * g * H;
+    if (smax > SMAX)
+      error->all(FLERR, "Pair sph/wcsph diffusion fourtakas: rho0 |g| support / B = {:.3g} for "
+                 "types {} {} exceeds {} (c0 too small for this support and gravity)", smax, i,
+                 j, SMAX);
+  }
+  return H;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairSPHWCSPH::extract(const char *str, int &dim)
+{
+  if (strcmp(str, "cut") == 0) {
+    dim = 2;
+    return (void *) cut;
+  }
+  if (strcmp(str, "soundspeed") == 0) {
+    dim = 1;
+    return (void *) soundspeed;
+  }
+  // the viscous CFL term for fix sph/integrate: an int flag to switch it on, the double result
+  if (strcmp(str, "sph/wcsph:want_viscmax") == 0) {
+    dim = 0;
+    return (void *) &want_viscmax;
+  }
+  if (strcmp(str, "sph/wcsph:viscmax") == 0) {
+    dim = 0;
+    return (void *) &viscmax;
+  }
+  return nullptr;
+}
+
+double PairSPHWCSPH::memory_usage()
+{
+  return Pair::memory_usage() + static_cast<double>(nmax_prho) * sizeof(double);
+}

@@ -1,0 +1,71 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   pair sph/wcsph: weakly compressible SPH (Tait EOS, Monaghan viscosity)
+   with a choice of kernel (Lucy, cubic spline, Wendland C2) and of density
+   diffusion (none, Molteni & Colagrossi 2009, Fourtakas et al. 2019)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sph/wcsph,PairSPHWCSPH);
+// clang-format on
+#else
+
+#ifndef SEAWALL_PAIR_SPH_WCSPH_H
+#define SEAWALL_PAIR_SPH_WCSPH_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairSPHWCSPH : public Pair {
+ public:
+  enum { LUCY, CUBIC, WENDLAND };
+  enum { DIFF_NONE, DIFF_MOLTENI, DIFF_FOURTAKAS };
+
+  PairSPHWCSPH(class LAMMPS *);
+  ~PairSPHWCSPH() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // kernel W(r) [1/length^dim] and dW/dr / r [1/length^(dim+2)] for support (cutoff) `support`
+  static double kernel(int kind, double r, double support, int dim);
+  static double kernel_gradient_over_r(int kind, double r, double support, int dim);
+
+ protected:
+  int kernel_kind, diffusion;
+  double delta;       // density diffusion coefficient [-]
+  double gvec[3];     // body acceleration for the hydrostatic correction [length/time^2]
+  int gravity_set;
+
+  double *rho0, *soundspeed, *B;
+  double **cut, **viscosity;
+  int **ddt;    // 1: this type pair gets the density diffusion term
+  // per type pair, set in init_one
+  double **wcoef;      // kernel normalisation folded with 1/h powers
+  double **hdiff;      // 2 delta h cbar: the diffusion prefactor [length^2/time]
+  double **eta2;       // (0.1 h)^2 [length^2]
+  double **csum;       // c0_i + c0_j [velocity]
+  double **rhoH0;      // reference density of the hydrostatic correction [mass/volume]
+  double **sH;         // rho0 / B [time^2/length^2]: s = sH g.r_ij
+
+  double *prho;     // p_i / rho_i^2 of owned and ghost atoms, once per step
+  int nmax_prho;
+
+  // max over pairs within the support of |v_ij . r_ij| / (r_ij^2 + eta^2) [1/time], for the
+  // viscous CFL term of fix sph/integrate; computed only while want_viscmax is set
+  int want_viscmax;
+  double viscmax;
+
+  void allocate();
+  template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
