@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 
 #include "fix_sph_guard.h"
+#include "fix_sph_integrate.h"
 #include "fix_sph_wall_pressure.h"
 #include "fix_wall_sph_lj.h"
 #include "fix_wave_paddle.h"
@@ -48,6 +49,11 @@ static void *sph_guard_creator(void *lmp, int argc, char **argv)
   return new FixSPHGuard(static_cast<LAMMPS *>(lmp), argc, argv);
 }
 
+static void *sph_integrate_creator(void *lmp, int argc, char **argv)
+{
+  return new FixSPHIntegrate(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
@@ -75,6 +81,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/guard";
   plugin.info = "seawall: stop a run on NaN, lost atoms, penetration, density or speed bounds";
   plugin.creator.v2 = &sph_guard_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/integrate";
+  plugin.info = "seawall: WCSPH time integration with x, vest and rho consistent at the force "
+                "call (pc, symplectic, verlet)";
+  plugin.creator.v2 = &sph_integrate_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "pair";
