@@ -147,7 +147,7 @@ def main() -> None:
     ap.add_argument("--hfac", type=float, default=1.3, help="h / dx (support 2h)")
     ap.add_argument("--alpha", type=float, nargs="*", default=[0.1, 0.05, 0.02, 0.01])
     ap.add_argument("--delta", type=float, nargs="*", default=[0.0, 0.1])
-    ap.add_argument("--switch", type=float, default=1.0,
+    ap.add_argument("--switch", type=float, default=0.5,
                     help="fraction of pairs the viscosity acts on (1: all, the linear upper "
                          "bound; 0.5: Monaghan's approaching pairs, on average)")
     args = ap.parse_args()

@@ -1,0 +1,246 @@
+#!/usr/bin/env python3
+"""Measure the stable c0 dt / h and the cost per step of WCSPH time integrators, and write
+results/scheme/integrator.md.
+
+Runs inputs/bench/scheme_tank.in (serial, one run at a time) for LAMMPS' fix sph and the
+schemes of fix sph/integrate (pc, symplectic, verlet), with pair sph/wcsph (Lucy kernel) with
+and without density diffusion (fourtakas, delta 0.1), at artificial viscosity alpha 0.1, 0.05,
+0.02, 0.01, on two cases:
+
+  tank      2 m x 1 m of water at rest, dx 0.05 (780 fluid atoms), LJ walls, 3 s. Stable: the
+            run completes (no fix sph/guard stop) and the mean kinetic energy over its last
+            second is below its mean over t = 0.5-1.5 s (the start-up sloshing decays).
+  dambreak  a 0.5 m x 1 m column in the same tank, dx 0.025 (800 fluid atoms), 1 s (the front
+            hits the far wall at t ~ 0.3 s and runs up it). Stable: the run completes and the
+            mechanical energy (kinetic + gravity) never exceeds its start by 2 % (the released
+            elastic energy of the hydrostatic start is ~0.4 %).
+
+For each combination the c0 dt / h grid below is walked from a first guess up (while stable)
+or down (while unstable); the limit is the largest stable grid value below the first unstable
+one. Symplectic's c0 dt / h is per LAMMPS step, i.e. per force evaluation (its own step of two
+evaluations is 2 dt). Cost: one run of each integrator (and of the stock pair sph/taitwater)
+at c0 dt/h = 0.1 on the tank for 1 s, microseconds per step and the pair's share from LAMMPS'
+timer breakdown.
+
+    python scripts/bench_integrator.py                # everything (~1 h on one core)
+    python scripts/bench_integrator.py --quick        # alpha 0.05 only, tank only
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+INPUT = ROOT / "inputs" / "bench" / "scheme_tank.in"
+OUT = ROOT / "results" / "scheme" / "integrator.md"
+GRID = [0.01, 0.015, 0.02, 0.03, 0.04, 0.05, 0.07, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5,
+        0.6, 0.7, 0.8, 1.0]
+SCHEMES = ("sph", "pc", "symplectic", "verlet")
+CASES = {
+    "tank": {"case": "tank", "dx": 0.05, "tend": 3.0},
+    "dambreak": {"case": "dambreak", "dx": 0.025, "tend": 1.0, "guard_v": 20.0},
+}
+
+
+def lmp_exe() -> str:
+    exe = shutil.which("lmp", path=str(ROOT / ".venv" / "bin")) or shutil.which("lmp")
+    if not exe:
+        sys.exit("no lmp on PATH (make setup; source .venv/bin/activate)")
+    return exe
+
+
+def env() -> dict:
+    e = dict(os.environ)
+    e.setdefault("LAMMPS_PLUGIN_PATH", str(ROOT / "lammps_plugins"))
+    e["LD_LIBRARY_PATH"] = str(ROOT / ".venv" / "lib") + (
+        ":" + e["LD_LIBRARY_PATH"] if e.get("LD_LIBRARY_PATH") else "")
+    e["OMP_NUM_THREADS"] = "1"
+    return e
+
+
+def command(vars_: dict) -> list[str]:
+    cmd = [lmp_exe(), "-in", str(INPUT), "-log", "log.lammps", "-screen", "none"]
+    for k, v in vars_.items():
+        cmd += ["-var", k, str(v)]
+    return cmd
+
+
+def shell_line(vars_: dict) -> str:
+    return "lmp -in inputs/bench/scheme_tank.in " + " ".join(f"-var {k} {v}" for k, v in vars_.items())
+
+
+def run(vars_: dict) -> dict:
+    """One LAMMPS run in a scratch directory: ke.dat, completion, timer breakdown."""
+    with tempfile.TemporaryDirectory(prefix="bench_int_") as tmp:
+        t0 = time.time()
+        p = subprocess.run(command(vars_), cwd=tmp, env=env(), capture_output=True, text=True)
+        wall = time.time() - t0
+        log = (Path(tmp) / "log.lammps").read_text() if (Path(tmp) / "log.lammps").exists() else ""
+        data = np.loadtxt(Path(tmp) / "ke.dat", ndmin=2) if (Path(tmp) / "ke.dat").exists() else \
+            np.zeros((0, 5))
+    err = re.search(r"ERROR: (.*)", log + p.stdout + p.stderr)
+    loop = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
+    pair = re.search(r"^Pair\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", log, re.M)
+    return {
+        "ok": p.returncode == 0 and err is None and loop is not None,
+        "error": err.group(1).strip()[:120] if err else "",
+        "t": data[:, 1], "ke": data[:, 2], "pe": data[:, 3],
+        "loop": float(loop.group(1)) if loop else float("nan"),
+        "steps": int(loop.group(2)) if loop else 0,
+        "pair": float(pair.group(1)) if pair else float("nan"),
+        "wall": wall,
+    }
+
+
+def mech_energy(res: dict) -> np.ndarray:
+    return res["ke"] + res["pe"]
+
+
+def verdict(case: str, res: dict) -> tuple[bool, str]:
+    if not res["ok"]:
+        return False, "stopped: " + res["error"]
+    t, ke = res["t"], res["ke"]
+    if case == "tank":
+        early = ke[(t >= 0.5) & (t <= 1.5)].mean()
+        late = ke[t >= t[-1] - 1.0].mean()
+        return late < early, f"KE {early:.3g} -> {late:.3g} J/m"
+    e = mech_energy(res)
+    rise = (e.max() - e[0]) / e[0]
+    return rise <= 0.02, f"energy rise {100 * rise:.2f} %"
+
+
+def base_vars(case: str, integrator: str, alpha: float, diffusion: str, cdt: float) -> dict:
+    v = {"integrator": integrator, "pairsph": "wcsph", "diffusion": diffusion, "alpha": alpha,
+         "cdt": cdt}
+    v.update(CASES[case])
+    return v
+
+
+def first_guess(integrator: str, alpha: float, diffusion: str) -> float:
+    if diffusion != "none":
+        return {"sph": 0.15, "pc": 0.4, "symplectic": 0.3, "verlet": 0.2}[integrator]
+    return {"sph": alpha, "pc": 0.25, "symplectic": 0.2, "verlet": 0.3}[integrator]
+
+
+def scan(case: str, integrator: str, alpha: float, diffusion: str, log) -> dict:
+    """Largest stable grid value below the first unstable one, walking from the guess."""
+    guess = first_guess(integrator, alpha, diffusion)
+    i = int(np.argmin([abs(g - guess) for g in GRID]))
+    seen: dict[int, tuple[bool, str]] = {}
+
+    def test(k: int) -> bool:
+        if k not in seen:
+            res = run(base_vars(case, integrator, alpha, diffusion, GRID[k]))
+            seen[k] = verdict(case, res)
+            log(f"  {case} {integrator} alpha {alpha} {diffusion} c0dt/h {GRID[k]}: "
+                f"{'stable' if seen[k][0] else 'UNSTABLE'} ({seen[k][1]}; {res['wall']:.0f} s)")
+        return seen[k][0]
+
+    if test(i):
+        while i + 1 < len(GRID) and test(i + 1):
+            i += 1
+        limit, unstable = GRID[i], (GRID[i + 1] if i + 1 < len(GRID) else None)
+    else:
+        while i > 0 and not test(i - 1):
+            i -= 1
+        limit = GRID[i - 1] if i > 0 else None
+        unstable = GRID[i]
+    return {"limit": limit, "unstable": unstable}
+
+
+def cost_rows(log) -> list[tuple]:
+    rows = []
+    combos = [("sph", "taitwater", "none"), ("sph", "wcsph", "none"), ("pc", "wcsph", "none"),
+              ("symplectic", "wcsph", "none"), ("verlet", "wcsph", "none"),
+              ("pc", "wcsph", "molteni"), ("pc", "wcsph", "fourtakas")]
+    for integrator, pairsph, diffusion in combos:
+        v = base_vars("tank", integrator, 0.05, diffusion, 0.1)
+        v.update({"pairsph": pairsph, "tend": 1.0})
+        res = run(v)
+        us = 1e6 * res["loop"] / max(res["steps"], 1)
+        pair_us = 1e6 * res["pair"] / max(res["steps"], 1)
+        log(f"  cost {integrator} {pairsph} {diffusion}: {us:.0f} us/step, pair {pair_us:.0f}")
+        rows.append((integrator, pairsph, diffusion, us, pair_us, res["steps"], shell_line(v)))
+    return rows
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="alpha 0.05, tank only (a check)")
+    ap.add_argument("--out", type=Path, default=OUT)
+    args = ap.parse_args()
+    alphas = [0.05] if args.quick else [0.1, 0.05, 0.02, 0.01]
+    cases = ["tank"] if args.quick else ["tank", "dambreak"]
+    lines: list[str] = []
+
+    def log(s: str) -> None:
+        print(s, flush=True)
+        lines.append(s)
+
+    t_start = time.time()
+    limits = {}
+    for case in cases:
+        for diffusion in ("none", "fourtakas"):
+            for alpha in alphas:
+                for integrator in SCHEMES:
+                    limits[case, diffusion, alpha, integrator] = scan(case, integrator, alpha,
+                                                                      diffusion, log)
+    costs = cost_rows(log)
+    one_d = subprocess.run([sys.executable, str(ROOT / "scripts" / "stability_1d.py")],
+                           capture_output=True, text=True, check=True).stdout
+
+    md = ["# Time integrators and density diffusion: stability and cost", "",
+          f"Written by `python scripts/bench_integrator.py{' --quick' if args.quick else ''}` "
+          f"({(time.time() - t_start) / 60:.0f} min on one core). Input: "
+          "`inputs/bench/scheme_tank.in`, pair sph/wcsph with the Lucy kernel, h = 1.3 dx, "
+          "c0 = 30 m/s, LJ walls, 1 MPI rank. `sph` is LAMMPS' fix sph; pc, symplectic, verlet "
+          "are the schemes of fix sph/integrate. Symplectic's c0 dt/h is per LAMMPS step = per "
+          "force evaluation (its own step of two evaluations is 2 dt), so every column costs the "
+          "same number of force evaluations per unit of simulated time at equal c0 dt/h.", ""]
+    for case in cases:
+        md += [f"## Stable c0 dt / h: {case}", "",
+               "Largest stable value of the grid " + ", ".join(f"{g:g}" for g in GRID) +
+               " (in brackets: the first unstable one).", "",
+               "| diffusion | alpha | " + " | ".join(SCHEMES) + " |",
+               "|---|---|" + "---|" * len(SCHEMES)]
+        for diffusion in ("none", "fourtakas"):
+            for alpha in alphas:
+                cells = []
+                for s in SCHEMES:
+                    r = limits[case, diffusion, alpha, s]
+                    lim = "< %g" % GRID[0] if r["limit"] is None else "%g" % r["limit"]
+                    cells.append(lim + (f" ({r['unstable']:g})" if r["unstable"] else ""))
+                dname = "none" if diffusion == "none" else "fourtakas 0.1"
+                md.append(f"| {dname} | {alpha} | " + " | ".join(cells) + " |")
+        md.append("")
+        md += ["Criterion: " + ("the run completes and the mean kinetic energy over the last "
+                                "second is below its mean over t = 0.5-1.5 s." if case == "tank"
+                                else "the run completes and kinetic + gravity energy never "
+                                     "exceeds its initial value by 2 % (the elastic energy of the compressed start is ~0.4 %)."), ""]
+        md += ["Every number: " + "`" + shell_line(base_vars(case, "INTEGRATOR", "ALPHA",
+                                                               "DIFFUSION", "CDT")) + "`", ""]
+    md += ["## Cost per step (tank, 780 fluid + 207 boundary atoms, c0 dt/h = 0.1, 1 s)", "",
+           "| integrator | pair | diffusion | us/step | pair us/step | steps | command |",
+           "|---|---|---|---|---|---|---|"]
+    for integrator, pairsph, diffusion, us, pair_us, steps, cmd in costs:
+        md.append(f"| {integrator} | sph/{pairsph} | {diffusion} | {us:.0f} | {pair_us:.0f} | "
+                  f"{steps} | `{cmd}` |")
+    md += ["", "## 1D von Neumann analysis (`python scripts/stability_1d.py`)", "", "```",
+           one_d.rstrip(), "```", "", "## Log", "", "```"] + lines + ["```", ""]
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text("\n".join(md))
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
