@@ -119,7 +119,7 @@ FixSPHIntegrate::FixSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   restart_peratom = 1;
   maxexchange = NSTATE;
-  comm_forward = 1;
+  comm_forward = 4;    // rho and vest, re-sent in setup after they are set
   scalar_flag = 1;
   global_freq = 1;
   extscalar = 0;
@@ -226,13 +226,16 @@ void FixSPHIntegrate::setup_pre_force(int /*vflag*/)
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & groupbit) state[i][2] = rho[i];
   }
-  // a fresh start (and symplectic / verlet always: their force sees v itself)
+  // a fresh start (and symplectic / verlet always: their force sees v itself). The ghosts
+  // were made before this, with the old vest: send the new one (LAMMPS' fix sph does not,
+  // so its first force after a run command uses stale ghost velocities)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     vest[i][0] = v[i][0];
     vest[i][1] = v[i][1];
     vest[i][2] = v[i][2];
   }
+  comm->forward_comm(this);
 }
 
 void FixSPHIntegrate::setup(int /*vflag*/)
@@ -514,14 +517,29 @@ int FixSPHIntegrate::pack_forward_comm(int n, int *list, double *buf, int /*pbc_
                                        int * /*pbc*/)
 {
   double *rho = atom->rho;
-  for (int k = 0; k < n; k++) buf[k] = rho[list[k]];
-  return n;
+  double **vest = atom->vest;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    buf[m++] = rho[j];
+    buf[m++] = vest[j][0];
+    buf[m++] = vest[j][1];
+    buf[m++] = vest[j][2];
+  }
+  return m;
 }
 
 void FixSPHIntegrate::unpack_forward_comm(int n, int first, double *buf)
 {
   double *rho = atom->rho;
-  for (int k = 0; k < n; k++) rho[first + k] = buf[k];
+  double **vest = atom->vest;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rho[i] = buf[m++];
+    vest[i][0] = buf[m++];
+    vest[i][1] = buf[m++];
+    vest[i][2] = buf[m++];
+  }
 }
 
 double FixSPHIntegrate::memory_usage()
