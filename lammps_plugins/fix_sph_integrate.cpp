@@ -148,7 +148,9 @@ FixSPHIntegrate::~FixSPHIntegrate()
 
 int FixSPHIntegrate::setmask()
 {
-  int mask = INITIAL_INTEGRATE;
+  // PRE_FORCE for setup_pre_force (LAMMPS calls it only for fixes with PRE_FORCE set);
+  // pre_force itself does nothing
+  int mask = INITIAL_INTEGRATE | PRE_FORCE;
   if (scheme == PC) mask |= FINAL_INTEGRATE;
   if (cfl > 0.0) mask |= END_OF_STEP;
   return mask;
@@ -237,6 +239,8 @@ void FixSPHIntegrate::setup_pre_force(int /*vflag*/)
   }
   comm->forward_comm(this);
 }
+
+void FixSPHIntegrate::pre_force(int /*vflag*/) {}
 
 void FixSPHIntegrate::setup(int /*vflag*/)
 {

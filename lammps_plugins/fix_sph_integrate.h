@@ -25,6 +25,7 @@ class FixSPHIntegrate : public Fix {
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
+  void pre_force(int) override;
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
