@@ -9,14 +9,21 @@ import pytest
 from scheme_util import FLUME, mpirun, read_dump, run_file
 
 
-def restart_pair(tmp_path, scheme: str, n: int) -> tuple[np.ndarray, np.ndarray]:
+# Two set-ups: the moving paddle with LJ walls, and Adami wall layers (diffusion on fluid-wall
+# pairs too) with the paddle at rest. Not both at once: fix sph/wall/pressure starts the
+# paddle's acceleration from 0 after read_restart (its backward difference is not in the
+# restart file), which changes the paddle layers' density in the first force by ~0.4 kg/m^3.
+SETUPS = {"paddle+lj": {"adami": 0}, "adami": {"adami": 1, "A": 0.0}}
+
+
+def restart_pair(tmp_path, scheme: str, n: int, setup: dict) -> tuple[np.ndarray, np.ndarray]:
     """(uninterrupted 2n steps, n steps + write_restart + read_restart + n steps) dumps."""
     whole, first, second = tmp_path / "whole.dump", tmp_path / "first.dump", tmp_path / "second.dump"
     rfile = tmp_path / "flume.restart"
-    run_file(FLUME, {"scheme": scheme, "nsteps": 2 * n, "out": whole}).close()
-    run_file(FLUME, {"scheme": scheme, "nsteps": n, "out": first, "save": 1,
-                     "restart_out": rfile}).close()
-    run_file(FLUME, {"scheme": scheme, "nsteps": n, "out": second, "restart": rfile}).close()
+    v = {"scheme": scheme, **setup}
+    run_file(FLUME, {**v, "nsteps": 2 * n, "out": whole}).close()
+    run_file(FLUME, {**v, "nsteps": n, "out": first, "save": 1, "restart_out": rfile}).close()
+    run_file(FLUME, {**v, "nsteps": n, "out": second, "restart": rfile}).close()
     return read_dump(whole), read_dump(second)
 
 
@@ -30,19 +37,21 @@ def worst(a: np.ndarray, b: np.ndarray) -> dict:
 
 # n odd for symplectic (the restart falls inside a two-step cycle), not a multiple of the
 # Euler interval (40) for verlet
+@pytest.mark.parametrize("setup", sorted(SETUPS))
 @pytest.mark.parametrize("scheme, n", [("pc", 60), ("symplectic", 61), ("verlet", 57)])
-def test_restart_continues_the_run_to_round_off(tmp_path, scheme, n):
-    whole, resumed = restart_pair(tmp_path, scheme, n)
+def test_restart_continues_the_run_to_round_off(tmp_path, scheme, n, setup):
+    whole, resumed = restart_pair(tmp_path, scheme, n, SETUPS[setup])
     np.testing.assert_array_equal(whole[:, 0], resumed[:, 0])
     d = worst(whole, resumed)
     assert d["x"] < 1e-12 and d["v"] < 1e-10 and d["rho"] < 1e-13, (scheme, d)
     assert np.max(np.abs(whole[:, 4:6])) > 0.05  # the water moves (paddle, settling)
+    assert not np.array_equal(whole[:, 2:4], read_dump(tmp_path / "first.dump")[:, 2:4])
 
 
 def test_fix_sph_does_not_continue_its_run_the_same_way(tmp_path):
     # LAMMPS' fix sph keeps no state: after read_restart its first force sees vest = v, not
     # the extrapolated velocity the uninterrupted run had, so the test above has teeth
-    whole, resumed = restart_pair(tmp_path, "sph", 60)
+    whole, resumed = restart_pair(tmp_path, "sph", 60, SETUPS["paddle+lj"])
     d = worst(whole, resumed)
     assert d["v"] > 1e-7, d
 
