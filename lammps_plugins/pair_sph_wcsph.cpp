@@ -484,7 +484,9 @@ void PairSPHWCSPH::coeff(int narg, char **arg)
   if (narg == 8) {
     if (strcmp(arg[6], "ddt") != 0)
       error->all(FLERR, "Pair sph/wcsph coefficients: unknown keyword {} (ddt yes|no)", arg[6]);
-    ddt_one = utils::logical(FLERR, arg[7], false, lmp);
+    if (strcmp(arg[7], "yes") == 0) ddt_one = 1;
+    else if (strcmp(arg[7], "no") == 0) ddt_one = 0;
+    else error->all(FLERR, "Pair sph/wcsph coefficients: ddt {} must be yes or no", arg[7]);
   }
 
   int count = 0;
