@@ -72,8 +72,7 @@ static const char *const scheme_name[] = {"pc", "symplectic", "verlet"};
 /* ---------------------------------------------------------------------- */
 
 FixSPHIntegrate::FixSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), wcsph(nullptr), want_viscmax(nullptr),
-    viscmax(nullptr)
+    Fix(lmp, narg, arg), state(nullptr), wcsph(nullptr), want_viscmax(nullptr), viscmax(nullptr)
 {
   if (!atom->rho_flag || !atom->vest_flag || !atom->esph_flag)
     error->all(FLERR, "Fix {} needs the atom attributes rho, esph and vest (atom_style sph)",
@@ -88,9 +87,12 @@ FixSPHIntegrate::FixSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "scheme") == 0) {
       if (iarg + 2 > narg)
         error->all(FLERR, "Fix {} keyword scheme needs pc, symplectic or verlet", style);
-      if (strcmp(arg[iarg + 1], "pc") == 0) scheme = PC;
-      else if (strcmp(arg[iarg + 1], "symplectic") == 0) scheme = SYMPLECTIC;
-      else if (strcmp(arg[iarg + 1], "verlet") == 0) scheme = VERLET;
+      if (strcmp(arg[iarg + 1], "pc") == 0)
+        scheme = PC;
+      else if (strcmp(arg[iarg + 1], "symplectic") == 0)
+        scheme = SYMPLECTIC;
+      else if (strcmp(arg[iarg + 1], "verlet") == 0)
+        scheme = VERLET;
       else
         error->all(FLERR, "Fix {}: unknown scheme {} (pc, symplectic or verlet)", style,
                    arg[iarg + 1]);
@@ -169,17 +171,21 @@ void FixSPHIntegrate::init()
     for (auto &ifix : modify->get_fix_list()) {
       if (ifix == this) break;
       if (strcmp(ifix->style, "sph/wall/pressure") == 0 && comm->me == 0)
-        error->warning(FLERR, "Fix {}: fix sph/wall/pressure {} is defined before it, so the "
+        error->warning(FLERR,
+                       "Fix {}: fix sph/wall/pressure {} is defined before it, so the "
                        "first force of a run continued from a restart file will differ "
-                       "slightly from the uninterrupted run's", style, ifix->id);
+                       "slightly from the uninterrupted run's",
+                       style, ifix->id);
     }
   }
 
   if (cfl > 0.0) {
     wcsph = force->pair_match("sph/wcsph", 0);
     if (!wcsph)
-      error->all(FLERR, "Fix {} cfl {} needs pair sph/wcsph (alone or in pair hybrid): its "
-                 "kernel support, sound speed and viscous term set the time step", style, cfl);
+      error->all(FLERR,
+                 "Fix {} cfl {} needs pair sph/wcsph (alone or in pair hybrid): its "
+                 "kernel support, sound speed and viscous term set the time step",
+                 style, cfl);
     int dim;
     want_viscmax = static_cast<int *>(wcsph->extract("sph/wcsph:want_viscmax", dim));
     viscmax = static_cast<double *>(wcsph->extract("sph/wcsph:viscmax", dim));
@@ -442,8 +448,8 @@ void FixSPHIntegrate::restart(char *buf)
   auto list = reinterpret_cast<double *>(buf);
   const int saved = static_cast<int>(list[0]);
   if (saved != scheme)
-    error->all(FLERR, "Fix {} {}: the restart file holds the state of scheme {}, not {}", style,
-               id, scheme_name[saved], scheme_name[scheme]);
+    error->all(FLERR, "Fix {} {}: the restart file holds the state of scheme {}, not {}", style, id,
+               scheme_name[saved], scheme_name[scheme]);
   nstep = static_cast<bigint>(list[1]);
   started = static_cast<int>(list[2]);
   if (scheme == VERLET && static_cast<int>(list[3]) != euler_every && comm->me == 0)

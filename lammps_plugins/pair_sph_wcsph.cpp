@@ -69,7 +69,8 @@ PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp) :
     sH(nullptr), prho(nullptr), nmax_prho(0), want_viscmax(0), viscmax(0.0)
 {
   if ((atom->esph_flag != 1) || (atom->rho_flag != 1) || (atom->vest_flag != 1))
-    error->all(FLERR, "Pair sph/wcsph needs the atom attributes rho, esph and vest (atom_style sph)");
+    error->all(FLERR,
+               "Pair sph/wcsph needs the atom attributes rho, esph and vest (atom_style sph)");
   restartinfo = 0;
   single_enable = 0;
   kernel_kind = LUCY;
@@ -174,29 +175,41 @@ void PairSPHWCSPH::compute(int eflag, int vflag)
 
   viscmax = 0.0;
   const int newton = force->newton_pair;
-#define SEAWALL_EVAL(K, D)                                                                     \
-  do {                                                                                         \
-    if (evflag) {                                                                              \
-      if (newton) eval<K, D, 1, 1, 0>();                                                       \
-      else eval<K, D, 0, 1, 0>();                                                              \
-    } else if (want_viscmax) {                                                                 \
-      if (newton) eval<K, D, 1, 0, 1>();                                                       \
-      else eval<K, D, 0, 0, 1>();                                                              \
-    } else {                                                                                   \
-      if (newton) eval<K, D, 1, 0, 0>();                                                       \
-      else eval<K, D, 0, 0, 0>();                                                              \
-    }                                                                                          \
+#define SEAWALL_EVAL(K, D)     \
+  do {                         \
+    if (evflag) {              \
+      if (newton)              \
+        eval<K, D, 1, 1, 0>(); \
+      else                     \
+        eval<K, D, 0, 1, 0>(); \
+    } else if (want_viscmax) { \
+      if (newton)              \
+        eval<K, D, 1, 0, 1>(); \
+      else                     \
+        eval<K, D, 0, 0, 1>(); \
+    } else {                   \
+      if (newton)              \
+        eval<K, D, 1, 0, 0>(); \
+      else                     \
+        eval<K, D, 0, 0, 0>(); \
+    }                          \
   } while (0)
-#define SEAWALL_EVAL_K(K)                                                                      \
-  do {                                                                                         \
-    if (diffusion == DIFF_NONE) SEAWALL_EVAL(K, DIFF_NONE);                                    \
-    else if (diffusion == DIFF_MOLTENI) SEAWALL_EVAL(K, DIFF_MOLTENI);                         \
-    else SEAWALL_EVAL(K, DIFF_FOURTAKAS);                                                      \
+#define SEAWALL_EVAL_K(K)               \
+  do {                                  \
+    if (diffusion == DIFF_NONE)         \
+      SEAWALL_EVAL(K, DIFF_NONE);       \
+    else if (diffusion == DIFF_MOLTENI) \
+      SEAWALL_EVAL(K, DIFF_MOLTENI);    \
+    else                                \
+      SEAWALL_EVAL(K, DIFF_FOURTAKAS);  \
   } while (0)
 
-  if (kernel_kind == LUCY) SEAWALL_EVAL_K(LUCY);
-  else if (kernel_kind == CUBIC) SEAWALL_EVAL_K(CUBIC);
-  else SEAWALL_EVAL_K(WENDLAND);
+  if (kernel_kind == LUCY)
+    SEAWALL_EVAL_K(LUCY);
+  else if (kernel_kind == CUBIC)
+    SEAWALL_EVAL_K(CUBIC);
+  else
+    SEAWALL_EVAL_K(WENDLAND);
 #undef SEAWALL_EVAL_K
 #undef SEAWALL_EVAL
 
@@ -298,12 +311,11 @@ template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSP
         }
         const double rhoj = rho[j];
         const double mj = mass[jtype];
-        const double dvdr = delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) +
-            delz * (vzi - vest[j][2]);
+        const double dvdr =
+            delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) + delz * (vzi - vest[j][2]);
         // Monaghan (1992) viscosity on approaching pairs, length = support (sph/taitwater's h)
         const double mu = H * dvdr / (rsq + 0.01 * H * H);
-        const double fvisc =
-            (dvdr < 0.0) ? -visci[jtype] * csumi[jtype] * mu / (rhoi + rhoj) : 0.0;
+        const double fvisc = (dvdr < 0.0) ? -visci[jtype] * csumi[jtype] * mu / (rhoi + rhoj) : 0.0;
         const double fpair = -mi * mj * (pri + pr[j] + fvisc) * wfd;
         const double de = -0.5 * fpair * dvdr;
         fxi += delx * fpair;
@@ -349,8 +361,8 @@ template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSP
           const double delz = zi - x[j][2];
           ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, bfp[k], delx, dely, delz);
           if (want_viscmax) {
-            const double dvdr = delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) +
-                delz * (vzi - vest[j][2]);
+            const double dvdr =
+                delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) + delz * (vzi - vest[j][2]);
             const double a =
                 std::fabs(dvdr) / (delx * delx + dely * dely + delz * delz + eta2i[type[j]]);
             vm = (a > vm) ? a : vm;
@@ -418,22 +430,31 @@ void PairSPHWCSPH::settings(int narg, char **arg)
     if (strcmp(arg[iarg], "kernel") == 0) {
       if (iarg + 2 > narg)
         error->all(FLERR, "Pair style sph/wcsph keyword kernel needs lucy, cubic or wendland");
-      if (strcmp(arg[iarg + 1], "lucy") == 0) kernel_kind = LUCY;
-      else if (strcmp(arg[iarg + 1], "cubic") == 0) kernel_kind = CUBIC;
-      else if (strcmp(arg[iarg + 1], "wendland") == 0) kernel_kind = WENDLAND;
+      if (strcmp(arg[iarg + 1], "lucy") == 0)
+        kernel_kind = LUCY;
+      else if (strcmp(arg[iarg + 1], "cubic") == 0)
+        kernel_kind = CUBIC;
+      else if (strcmp(arg[iarg + 1], "wendland") == 0)
+        kernel_kind = WENDLAND;
       else
         error->all(FLERR, "Pair style sph/wcsph: unknown kernel {} (lucy, cubic or wendland)",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "diffusion") == 0) {
       if (iarg + 2 > narg)
-        error->all(FLERR, "Pair style sph/wcsph keyword diffusion needs none, molteni or fourtakas");
-      if (strcmp(arg[iarg + 1], "none") == 0) diffusion = DIFF_NONE;
-      else if (strcmp(arg[iarg + 1], "molteni") == 0) diffusion = DIFF_MOLTENI;
-      else if (strcmp(arg[iarg + 1], "fourtakas") == 0) diffusion = DIFF_FOURTAKAS;
+        error->all(FLERR,
+                   "Pair style sph/wcsph keyword diffusion needs none, molteni or fourtakas");
+      if (strcmp(arg[iarg + 1], "none") == 0)
+        diffusion = DIFF_NONE;
+      else if (strcmp(arg[iarg + 1], "molteni") == 0)
+        diffusion = DIFF_MOLTENI;
+      else if (strcmp(arg[iarg + 1], "fourtakas") == 0)
+        diffusion = DIFF_FOURTAKAS;
       else
-        error->all(FLERR, "Pair style sph/wcsph: unknown diffusion {} (none, molteni or "
-                   "fourtakas)", arg[iarg + 1]);
+        error->all(FLERR,
+                   "Pair style sph/wcsph: unknown diffusion {} (none, molteni or "
+                   "fourtakas)",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "delta") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Pair style sph/wcsph keyword delta needs a value");
@@ -452,7 +473,8 @@ void PairSPHWCSPH::settings(int narg, char **arg)
     }
   }
   if (diffusion == DIFF_FOURTAKAS && !gravity_set)
-    error->all(FLERR, "Pair style sph/wcsph diffusion fourtakas needs keyword gravity gx gy gz "
+    error->all(FLERR,
+               "Pair style sph/wcsph diffusion fourtakas needs keyword gravity gx gy gz "
                "(the body acceleration of its hydrostatic correction)");
   if (diffusion != DIFF_FOURTAKAS && gravity_set)
     error->all(FLERR, "Pair style sph/wcsph: keyword gravity is only used by diffusion fourtakas");
@@ -465,8 +487,10 @@ void PairSPHWCSPH::settings(int narg, char **arg)
 void PairSPHWCSPH::coeff(int narg, char **arg)
 {
   if (narg != 6 && narg != 8)
-    error->all(FLERR, "Pair sph/wcsph coefficients: I J rho0 [mass/volume] c0 [velocity] alpha "
-               "[-] support [length] [ddt yes|no]; got {} values", narg);
+    error->all(FLERR,
+               "Pair sph/wcsph coefficients: I J rho0 [mass/volume] c0 [velocity] alpha "
+               "[-] support [length] [ddt yes|no]; got {} values",
+               narg);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -484,9 +508,12 @@ void PairSPHWCSPH::coeff(int narg, char **arg)
   if (narg == 8) {
     if (strcmp(arg[6], "ddt") != 0)
       error->all(FLERR, "Pair sph/wcsph coefficients: unknown keyword {} (ddt yes|no)", arg[6]);
-    if (strcmp(arg[7], "yes") == 0) ddt_one = 1;
-    else if (strcmp(arg[7], "no") == 0) ddt_one = 0;
-    else error->all(FLERR, "Pair sph/wcsph coefficients: ddt {} must be yes or no", arg[7]);
+    if (strcmp(arg[7], "yes") == 0)
+      ddt_one = 1;
+    else if (strcmp(arg[7], "no") == 0)
+      ddt_one = 0;
+    else
+      error->all(FLERR, "Pair sph/wcsph coefficients: ddt {} must be yes or no", arg[7]);
   }
 
   int count = 0;
@@ -549,9 +576,10 @@ double PairSPHWCSPH::init_one(int i, int j)
     const double g = std::sqrt(gvec[0] * gvec[0] + gvec[1] * gvec[1] + gvec[2] * gvec[2]);
     const double smax = sH[i][j] * g * H;
     if (smax > SMAX)
-      error->all(FLERR, "Pair sph/wcsph diffusion fourtakas: rho0 |g| support / B = {:.3g} for "
-                 "types {} {} exceeds {} (c0 too small for this support and gravity)", smax, i,
-                 j, SMAX);
+      error->all(FLERR,
+                 "Pair sph/wcsph diffusion fourtakas: rho0 |g| support / B = {:.3g} for "
+                 "types {} {} exceeds {} (c0 too small for this support and gravity)",
+                 smax, i, j, SMAX);
   }
   return H;
 }

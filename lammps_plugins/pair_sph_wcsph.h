@@ -38,22 +38,22 @@ class PairSPHWCSPH : public Pair {
 
  protected:
   int kernel_kind, diffusion;
-  double delta;       // density diffusion coefficient [-]
-  double gvec[3];     // body acceleration for the hydrostatic correction [length/time^2]
+  double delta;      // density diffusion coefficient [-]
+  double gvec[3];    // body acceleration for the hydrostatic correction [length/time^2]
   int gravity_set;
 
   double *rho0, *soundspeed, *B;
   double **cut, **viscosity;
   int **ddt;    // 1: this type pair gets the density diffusion term
   // per type pair, set in init_one
-  double **wcoef;      // kernel normalisation folded with 1/h powers
-  double **hdiff;      // 2 delta h cbar: the diffusion prefactor [length^2/time]
-  double **eta2;       // (0.1 h)^2 [length^2]
-  double **csum;       // c0_i + c0_j [velocity]
-  double **rhoH0;      // reference density of the hydrostatic correction [mass/volume]
-  double **sH;         // rho0 / B [time^2/length^2]: s = sH g.r_ij
+  double **wcoef;    // kernel normalisation folded with 1/h powers
+  double **hdiff;    // 2 delta h cbar: the diffusion prefactor [length^2/time]
+  double **eta2;     // (0.1 h)^2 [length^2]
+  double **csum;     // c0_i + c0_j [velocity]
+  double **rhoH0;    // reference density of the hydrostatic correction [mass/volume]
+  double **sH;       // rho0 / B [time^2/length^2]: s = sH g.r_ij
 
-  double *prho;     // p_i / rho_i^2 of owned and ghost atoms, once per step
+  double *prho;    // p_i / rho_i^2 of owned and ghost atoms, once per step
   int nmax_prho;
 
   // max over pairs within the support of |v_ij . r_ij| / (r_ij^2 + eta^2) [1/time], for the

@@ -9,9 +9,9 @@ and without density diffusion (fourtakas, delta 0.1), at artificial viscosity al
 
   tank      2 m x 1 m of water at rest, dx 0.05 (780 fluid atoms), LJ walls, 3 s. Stable: the
             run completes (no fix sph/guard stop) and the mean kinetic energy over its last
-            second is below its mean over t = 0.5-1.5 s (the start-up sloshing decays).
+            second is below half its mean over t = 0.5-1.5 s (the start-up sloshing decays).
   dambreak  a 0.5 m x 1 m column in the same tank, dx 0.025 (800 fluid atoms), 1 s (the front
-            hits the far wall at t ~ 0.3 s and runs up it). Stable: the run completes and the
+            hits the far wall at t ~ 0.5 s and runs up it). Stable: the run completes and the
             mechanical energy (kinetic + gravity) never exceeds its start by 2 % (the released
             elastic energy of the hydrostatic start is ~0.4 %).
 
@@ -22,13 +22,15 @@ evaluations is 2 dt). Cost: one run of each integrator (and of the stock pair sp
 at c0 dt/h = 0.1 on the tank for 1 s, microseconds per step and the pair's share from LAMMPS'
 timer breakdown.
 
-    python scripts/bench_integrator.py                # everything (~1 h on one core)
+    python scripts/bench_integrator.py                # everything (~1.5 h on one core)
+    python scripts/bench_integrator.py --fresh        # ... ignoring the kept verdicts
     python scripts/bench_integrator.py --quick        # alpha 0.05 only, tank only
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import re
 import shutil
@@ -48,8 +50,12 @@ GRID = [0.01, 0.015, 0.02, 0.03, 0.04, 0.05, 0.07, 0.1, 0.15, 0.2, 0.25, 0.3, 0.
 SCHEMES = ("sph", "pc", "symplectic", "verlet")
 CASES = {
     "tank": {"case": "tank", "dx": 0.05, "tend": 3.0},
-    "dambreak": {"case": "dambreak", "dx": 0.025, "tend": 1.0, "guard_v": 20.0},
+    # the impact on the far wall (t ~ 0.5 s) changes the density by ~ v/c0 = 20 %: the guard
+    # bounds are those of inputs/wave.in (+-50 %, c0), the energy criterion judges stability
+    "dambreak": {"case": "dambreak", "dx": 0.025, "tend": 1.0, "guard_v": 30.0,
+                 "guard_drho": 0.5},
 }
+CACHE = ROOT / "results" / "scheme" / "bench_integrator.json"
 
 
 def lmp_exe() -> str:
@@ -113,7 +119,7 @@ def verdict(case: str, res: dict) -> tuple[bool, str]:
     if case == "tank":
         early = ke[(t >= 0.5) & (t <= 1.5)].mean()
         late = ke[t >= t[-1] - 1.0].mean()
-        return late < early, f"KE {early:.3g} -> {late:.3g} J/m"
+        return late < 0.5 * early, f"KE {early:.3g} -> {late:.3g} J/m"
     e = mech_energy(res)
     rise = (e.max() - e[0]) / e[0]
     return rise <= 0.02, f"energy rise {100 * rise:.2f} %"
@@ -132,18 +138,27 @@ def first_guess(integrator: str, alpha: float, diffusion: str) -> float:
     return {"sph": alpha, "pc": 0.25, "symplectic": 0.2, "verlet": 0.3}[integrator]
 
 
-def scan(case: str, integrator: str, alpha: float, diffusion: str, log) -> dict:
-    """Largest stable grid value below the first unstable one, walking from the guess."""
+def scan(case: str, integrator: str, alpha: float, diffusion: str, log, cache: dict) -> dict:
+    """Largest stable grid value below the first unstable one, walking from the guess. Every
+    verdict is kept in `cache` (key: case, integrator, alpha, diffusion, c0 dt/h)."""
     guess = first_guess(integrator, alpha, diffusion)
     i = int(np.argmin([abs(g - guess) for g in GRID]))
     seen: dict[int, tuple[bool, str]] = {}
 
     def test(k: int) -> bool:
         if k not in seen:
-            res = run(base_vars(case, integrator, alpha, diffusion, GRID[k]))
-            seen[k] = verdict(case, res)
+            key = f"{case} {integrator} {alpha} {diffusion} {GRID[k]}"
+            if key in cache:
+                seen[k] = tuple(cache[key][:2])
+                wall = cache[key][2]
+            else:
+                res = run(base_vars(case, integrator, alpha, diffusion, GRID[k]))
+                seen[k] = verdict(case, res)
+                wall = res["wall"]
+                cache[key] = [bool(seen[k][0]), seen[k][1], wall]
+                CACHE.write_text(json.dumps(cache, indent=0, sort_keys=True) + "\n")
             log(f"  {case} {integrator} alpha {alpha} {diffusion} c0dt/h {GRID[k]}: "
-                f"{'stable' if seen[k][0] else 'UNSTABLE'} ({seen[k][1]}; {res['wall']:.0f} s)")
+                f"{'stable' if seen[k][0] else 'UNSTABLE'} ({seen[k][1]}; {wall:.0f} s)")
         return seen[k][0]
 
     if test(i):
@@ -178,7 +193,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="alpha 0.05, tank only (a check)")
     ap.add_argument("--out", type=Path, default=OUT)
+    ap.add_argument("--fresh", action="store_true",
+                    help=f"ignore the verdicts kept in {CACHE.relative_to(ROOT)} (rerun every case)")
     args = ap.parse_args()
+    cache = {} if args.fresh or not CACHE.exists() else json.loads(CACHE.read_text())
+    CACHE.parent.mkdir(parents=True, exist_ok=True)
     alphas = [0.05] if args.quick else [0.1, 0.05, 0.02, 0.01]
     cases = ["tank"] if args.quick else ["tank", "dambreak"]
     lines: list[str] = []
@@ -194,14 +213,16 @@ def main() -> None:
             for alpha in alphas:
                 for integrator in SCHEMES:
                     limits[case, diffusion, alpha, integrator] = scan(case, integrator, alpha,
-                                                                      diffusion, log)
+                                                                      diffusion, log, cache)
     costs = cost_rows(log)
     one_d = subprocess.run([sys.executable, str(ROOT / "scripts" / "stability_1d.py")],
                            capture_output=True, text=True, check=True).stdout
 
     md = ["# Time integrators and density diffusion: stability and cost", "",
           f"Written by `python scripts/bench_integrator.py{' --quick' if args.quick else ''}` "
-          f"({(time.time() - t_start) / 60:.0f} min on one core). Input: "
+          f"(this call {(time.time() - t_start) / 60:.0f} min on one core; stability verdicts "
+          f"of earlier calls with the same input are reused from "
+          f"`{CACHE.relative_to(ROOT)}`, `--fresh` reruns them, ~1.5 h). Input: "
           "`inputs/bench/scheme_tank.in`, pair sph/wcsph with the Lucy kernel, h = 1.3 dx, "
           "c0 = 30 m/s, LJ walls, 1 MPI rank. `sph` is LAMMPS' fix sph; pc, symplectic, verlet "
           "are the schemes of fix sph/integrate. Symplectic's c0 dt/h is per LAMMPS step = per "
@@ -224,7 +245,7 @@ def main() -> None:
                 md.append(f"| {dname} | {alpha} | " + " | ".join(cells) + " |")
         md.append("")
         md += ["Criterion: " + ("the run completes and the mean kinetic energy over the last "
-                                "second is below its mean over t = 0.5-1.5 s." if case == "tank"
+                                "second is below half its mean over t = 0.5-1.5 s." if case == "tank"
                                 else "the run completes and kinetic + gravity energy never "
                                      "exceeds its initial value by 2 % (the elastic energy of the compressed start is ~0.4 %)."), ""]
         md += ["Every number: " + "`" + shell_line(base_vars(case, "INTEGRATOR", "ALPHA",
