@@ -6,7 +6,9 @@ PYTHON := $(VENV)/bin/python
 SITE := $(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
 LMPINC := $(SITE)/lammps/include/lammps
 CXX := $(VENV)/bin/mpicxx
-CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter
+# -fno-math-errno -fno-trapping-math: sqrt and divisions without errno or trap semantics, so the
+# pair loops can be vectorised; no reassociation (results unchanged to the bit)
+CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math
 CPPFLAGS += -I. -I$(LMPINC) -I$(VENV)/include -DLAMMPS_SMALLBIG
 LDFLAGS += -shared
 

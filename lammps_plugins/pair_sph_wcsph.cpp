@@ -160,7 +160,7 @@ void PairSPHWCSPH::compute(int eflag, int vflag)
   if (atom->nmax > nmax_prho) {
     nmax_prho = atom->nmax;
     memory->destroy(prho);
-    memory->create(prho, nmax_prho, "pair:prho");
+    memory->create(prho, 2 * nmax_prho, "pair:prho");    // p/rho^2, then 1/rho
   }
   {
     const double *rho = atom->rho;
@@ -171,6 +171,8 @@ void PairSPHWCSPH::compute(int eflag, int vflag)
       double fi = tmp * tmp * tmp;
       prho[i] = B[t] * (fi * fi * tmp - 1.0) / (rho[i] * rho[i]);
     }
+    if (diffusion != DIFF_NONE)
+      for (int i = 0; i < nall; i++) prho[nmax_prho + i] = 1.0 / rho[i];
   }
 
   viscmax = 0.0;
@@ -227,16 +229,18 @@ void PairSPHWCSPH::compute(int eflag, int vflag)
 
 template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSPHWCSPH::eval()
 {
-  double **x = atom->x;
-  double **f = atom->f;
-  double **vest = atom->vest;
-  const double *rho = atom->rho;
-  double *drho = atom->drho;
-  double *desph = atom->desph;
-  const double *mass = atom->mass;
-  const int *type = atom->type;
+  // flat views of the per-atom arrays (LAMMPS allocates x, v, f contiguously)
+  const double *const xx = atom->x[0];
+  double *const ff = atom->f[0];
+  const double *const vv = atom->vest[0];
+  const double *const rho = atom->rho;
+  double *const drho = atom->drho;
+  double *const desph = atom->desph;
+  const double *const mass = atom->mass;
+  const int *const type = atom->type;
   const int nlocal = atom->nlocal;
   const double *const pr = prho;
+  const double *const irho = prho + nmax_prho;    // 1/rho, second half of the buffer
   const double gx = gvec[0], gy = gvec[1], gz = gvec[2];
 
   const int inum = list->inum;
@@ -244,136 +248,155 @@ template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSP
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  // per-neighbour results of one block of the i atom's list
-  int jidx[NBLOCK];
-  double bfp[NBLOCK], bdj[NBLOCK], bde[NBLOCK];
+  // one block of the i atom's neighbours within the support: index, separation, results
+  alignas(64) int bj[NBLOCK];
+  alignas(64) double bx[NBLOCK], by[NBLOCK], bz[NBLOCK], brsq[NBLOCK];
+  alignas(64) double bfp[NBLOCK], bdi[NBLOCK], bdj[NBLOCK], bde[NBLOCK];
   double vm = 0.0;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
+    const double xi = xx[3 * i], yi = xx[3 * i + 1], zi = xx[3 * i + 2];
+    const double vxi = vv[3 * i], vyi = vv[3 * i + 1], vzi = vv[3 * i + 2];
     const double rhoi = rho[i];
     const double pri = pr[i];
+    const double irhoi = (DIFF != DIFF_NONE) ? irho[i] : 0.0;
     const double mi = mass[itype];
     const double *cutsqi = cutsq[itype];
-    const double *cuti = cut[itype];
-    const double *wci = wcoef[itype];
-    const double *visci = viscosity[itype];
-    const double *csumi = csum[itype];
-    const double *hdi = hdiff[itype];
-    const double *eta2i = eta2[itype];
-    const double *rhoHi = rhoH0[itype];
-    const double *sHi = sH[itype];
-    const int *ddti = ddt[itype];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
 
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
 
     for (int j0 = 0; j0 < jnum; j0 += NBLOCK) {
-      // gather the neighbours within the support (scalar: the list has skin atoms)
-      int n = 0;
       const int j1 = (j0 + NBLOCK < jnum) ? j0 + NBLOCK : jnum;
+
+      // 1. the neighbours within the support (the list holds the skin too), compacted
+      int n = 0;
+      int jt0 = -1, uniform = 1;
       for (int jj = j0; jj < j1; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
-        const double delx = xi - x[j][0];
-        const double dely = yi - x[j][1];
-        const double delz = zi - x[j][2];
+        const double delx = xi - xx[3 * j];
+        const double dely = yi - xx[3 * j + 1];
+        const double delz = zi - xx[3 * j + 2];
         const double rsq = delx * delx + dely * dely + delz * delz;
-        jidx[n] = j;
-        n += (rsq < cutsqi[type[j]]) ? 1 : 0;
-      }
-
-      // the pair terms: straight-line arithmetic on gathered values
-      for (int k = 0; k < n; k++) {
-        const int j = jidx[k];
         const int jtype = type[j];
-        const double delx = xi - x[j][0];
-        const double dely = yi - x[j][1];
-        const double delz = zi - x[j][2];
-        const double rsq = delx * delx + dely * dely + delz * delz;
-        const double H = cuti[jtype];
+        if (rsq < cutsqi[jtype]) {
+          if (jt0 < 0) jt0 = jtype;
+          uniform &= (jtype == jt0);
+          bj[n] = j;
+          bx[n] = delx;
+          by[n] = dely;
+          bz[n] = delz;
+          brsq[n] = rsq;
+          n++;
+        }
+      }
+      if (n == 0) continue;
+
+      // 2. the pair terms: arrays in, arrays out, no branches out of the loop. All j of
+      // one type (the bulk of a single fluid): constants hoisted; else gathered per j.
+      struct TypePair {
+        double H, wc, avisc, hd, eta2, rhoH, sH, mj;
+      };
+      auto constants = [&](const int jtype) {
+        return TypePair{cut[itype][jtype],
+                        wcoef[itype][jtype],
+                        viscosity[itype][jtype] * csum[itype][jtype],
+                        ddt[itype][jtype] * hdiff[itype][jtype],
+                        eta2[itype][jtype],
+                        rhoH0[itype][jtype],
+                        sH[itype][jtype],
+                        mass[jtype]};
+      };
+      auto terms = [&](const int k, const TypePair &c) {
+        const int j = bj[k];
+        const double delx = bx[k], dely = by[k], delz = bz[k], rsq = brsq[k];
+        const double H = c.H;
         const double r = std::sqrt(rsq);
         double wfd;
         if (KERNEL == LUCY) {
           const double d = H - r;
-          wfd = wci[jtype] * d * d;
+          wfd = c.wc * d * d;
         } else if (KERNEL == CUBIC) {
           const double q = 2.0 * r / H;
           const double t = 2.0 - q;
           // q < 1: -3 + 9/4 q;  1 <= q < 2: -3/4 (2 - q)^2 / q
-          wfd = wci[jtype] * ((q < 1.0) ? (-3.0 + 2.25 * q) : (-0.75 * t * t / q));
+          wfd = c.wc * ((q < 1.0) ? (-3.0 + 2.25 * q) : (-0.75 * t * t / q));
         } else {
           const double w = 1.0 - r / H;    // 1 - q/2
-          wfd = wci[jtype] * w * w * w;
+          wfd = c.wc * w * w * w;
         }
         const double rhoj = rho[j];
-        const double mj = mass[jtype];
+        const double mj = c.mj;
         const double dvdr =
-            delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) + delz * (vzi - vest[j][2]);
-        // Monaghan (1992) viscosity on approaching pairs, length = support (sph/taitwater's h)
-        const double mu = H * dvdr / (rsq + 0.01 * H * H);
-        const double fvisc = (dvdr < 0.0) ? -visci[jtype] * csumi[jtype] * mu / (rhoi + rhoj) : 0.0;
+            delx * (vxi - vv[3 * j]) + dely * (vyi - vv[3 * j + 1]) + delz * (vzi - vv[3 * j + 2]);
+        // Monaghan (1992) viscosity on approaching pairs, length = support (sph/taitwater's h):
+        // -alpha (c_i + c_j) [H dvdr / (r^2 + 0.01 H^2)] / (rho_i + rho_j), one division
+        const double fvisc =
+            (dvdr < 0.0) ? -c.avisc * H * dvdr / ((rsq + 0.01 * H * H) * (rhoi + rhoj)) : 0.0;
         const double fpair = -mi * mj * (pri + pr[j] + fvisc) * wfd;
-        const double de = -0.5 * fpair * dvdr;
-        fxi += delx * fpair;
-        fyi += dely * fpair;
-        fzi += delz * fpair;
-        drhoi += mj * dvdr * wfd;
-        desphi += de;
+        bfp[k] = fpair;
+        bde[k] = -0.5 * fpair * dvdr;
+        double di = mj * dvdr * wfd;
         double dj = mi * dvdr * wfd;
         if (DIFF != DIFF_NONE) {
           double drh = rhoi - rhoj;
           if (DIFF == DIFF_FOURTAKAS) {
-            const double s = sHi[jtype] * (gx * delx + gy * dely + gz * delz);
+            const double s = c.sH * (gx * delx + gy * dely + gz * delz);
             const double s2 = s * s;
-            drh -= rhoHi[jtype] * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
+            drh -= c.rhoH * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
           }
-          const double psi = ddti[jtype] * hdi[jtype] * drh * rsq * wfd / (rsq + eta2i[jtype]);
-          drhoi += psi * mj / rhoj;
-          dj -= psi * mi / rhoi;
+          const double psi = c.hd * drh * rsq * wfd / (rsq + c.eta2);
+          di += psi * mj * irho[j];
+          dj -= psi * mi * irhoi;
         }
         if (VISCMAX) {
-          const double a = std::fabs(dvdr) / (rsq + eta2i[jtype]);
+          const double a = std::fabs(dvdr) / (rsq + c.eta2);
           vm = (a > vm) ? a : vm;
         }
-        bfp[k] = fpair;
+        bdi[k] = di;
         bdj[k] = dj;
-        bde[k] = de;
+      };
+      if (uniform) {
+        const TypePair c = constants(jt0);
+        for (int k = 0; k < n; k++) terms(k, c);
+      } else {
+        for (int k = 0; k < n; k++) terms(k, constants(type[bj[k]]));
       }
 
-      // scatter to j
+      // 3. sums for i, scatter to j
       for (int k = 0; k < n; k++) {
-        const int j = jidx[k];
+        const int j = bj[k];
+        const double fpair = bfp[k];
+        fxi += bx[k] * fpair;
+        fyi += by[k] * fpair;
+        fzi += bz[k] * fpair;
+        drhoi += bdi[k];
+        desphi += bde[k];
         if (NEWTON || j < nlocal) {
-          const double fpair = bfp[k];
-          f[j][0] -= (xi - x[j][0]) * fpair;
-          f[j][1] -= (yi - x[j][1]) * fpair;
-          f[j][2] -= (zi - x[j][2]) * fpair;
+          ff[3 * j] -= bx[k] * fpair;
+          ff[3 * j + 1] -= by[k] * fpair;
+          ff[3 * j + 2] -= bz[k] * fpair;
           drho[j] += bdj[k];
           desph[j] += bde[k];
         }
         if (EVFLAG) {
-          const double delx = xi - x[j][0];
-          const double dely = yi - x[j][1];
-          const double delz = zi - x[j][2];
-          ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, bfp[k], delx, dely, delz);
+          ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, fpair, bx[k], by[k], bz[k]);
           if (want_viscmax) {
-            const double dvdr =
-                delx * (vxi - vest[j][0]) + dely * (vyi - vest[j][1]) + delz * (vzi - vest[j][2]);
-            const double a =
-                std::fabs(dvdr) / (delx * delx + dely * dely + delz * delz + eta2i[type[j]]);
+            const double dvdr = bx[k] * (vxi - vv[3 * j]) + by[k] * (vyi - vv[3 * j + 1]) +
+                bz[k] * (vzi - vv[3 * j + 2]);
+            const double a = std::fabs(dvdr) / (brsq[k] + eta2[itype][type[j]]);
             vm = (a > vm) ? a : vm;
           }
         }
       }
     }
 
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
+    ff[3 * i] += fxi;
+    ff[3 * i + 1] += fyi;
+    ff[3 * i + 2] += fzi;
     drho[i] += drhoi;
     desph[i] += desphi;
   }
@@ -610,5 +633,5 @@ void *PairSPHWCSPH::extract(const char *str, int &dim)
 
 double PairSPHWCSPH::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(nmax_prho) * sizeof(double);
+  return Pair::memory_usage() + 2.0 * static_cast<double>(nmax_prho) * sizeof(double);
 }
