@@ -18,9 +18,11 @@ and without density diffusion (fourtakas, delta 0.1), at artificial viscosity al
 For each combination the c0 dt / h grid below is walked from a first guess up (while stable)
 or down (while unstable); the limit is the largest stable grid value below the first unstable
 one. Symplectic's c0 dt / h is per LAMMPS step, i.e. per force evaluation (its own step of two
-evaluations is 2 dt). Cost: one run of each integrator (and of the stock pair sph/taitwater)
-at c0 dt/h = 0.1 on the tank for 1 s, microseconds per step and the pair's share from LAMMPS'
-timer breakdown.
+evaluations is 2 dt).
+
+Cost: each integrator (and the stock pair sph/taitwater) on the tank at dx 0.025 for 923
+steps, the least of 3 interleaved runs, microseconds per step and the pair's share from
+LAMMPS' timer breakdown; and the cost per simulated second at each one's stable step.
 
     python scripts/bench_integrator.py                # everything (~1.5 h on one core)
     python scripts/bench_integrator.py --fresh        # ... ignoring the kept verdicts
@@ -97,6 +99,7 @@ def run(vars_: dict) -> dict:
     err = re.search(r"ERROR: (.*)", log + p.stdout + p.stderr)
     loop = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
     pair = re.search(r"^Pair\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", log, re.M)
+    cpu = re.search(r"([0-9.]+)% CPU use", log)
     return {
         "ok": p.returncode == 0 and err is None and loop is not None,
         "error": err.group(1).strip()[:120] if err else "",
@@ -104,6 +107,7 @@ def run(vars_: dict) -> dict:
         "loop": float(loop.group(1)) if loop else float("nan"),
         "steps": int(loop.group(2)) if loop else 0,
         "pair": float(pair.group(1)) if pair else float("nan"),
+        "cpu": float(cpu.group(1)) if cpu else float("nan"),
         "wall": wall,
     }
 
@@ -173,19 +177,32 @@ def scan(case: str, integrator: str, alpha: float, diffusion: str, log, cache: d
     return {"limit": limit, "unstable": unstable}
 
 
-def cost_rows(log) -> list[tuple]:
+COST_CASE = {"case": "tank", "dx": 0.025, "tend": 0.1}  # 3120 fluid atoms, 923 steps
+COST_COMBOS = [("sph", "taitwater", "none"), ("sph", "wcsph", "none"), ("pc", "wcsph", "none"),
+               ("symplectic", "wcsph", "none"), ("verlet", "wcsph", "none"),
+               ("pc", "wcsph", "molteni"), ("pc", "wcsph", "fourtakas")]
+
+
+def cost_rows(log, repeats: int = 3) -> list[tuple]:
+    """Microseconds per step (total and pair) of each combination, the least of `repeats`
+    interleaved runs (the machine is shared: the least is the least disturbed)."""
+    best: dict[tuple, tuple[float, float, int, str, float]] = {}
+    for _ in range(repeats):
+        for integrator, pairsph, diffusion in COST_COMBOS:
+            v = base_vars("tank", integrator, 0.05, diffusion, 0.1)
+            v.update(COST_CASE)
+            v["pairsph"] = pairsph
+            res = run(v)
+            us = 1e6 * res["loop"] / max(res["steps"], 1)
+            pair_us = 1e6 * res["pair"] / max(res["steps"], 1)
+            key = (integrator, pairsph, diffusion)
+            if key not in best or us < best[key][0]:
+                best[key] = (us, pair_us, res["steps"], shell_line(v), res["cpu"])
     rows = []
-    combos = [("sph", "taitwater", "none"), ("sph", "wcsph", "none"), ("pc", "wcsph", "none"),
-              ("symplectic", "wcsph", "none"), ("verlet", "wcsph", "none"),
-              ("pc", "wcsph", "molteni"), ("pc", "wcsph", "fourtakas")]
-    for integrator, pairsph, diffusion in combos:
-        v = base_vars("tank", integrator, 0.05, diffusion, 0.1)
-        v.update({"pairsph": pairsph, "tend": 1.0})
-        res = run(v)
-        us = 1e6 * res["loop"] / max(res["steps"], 1)
-        pair_us = 1e6 * res["pair"] / max(res["steps"], 1)
-        log(f"  cost {integrator} {pairsph} {diffusion}: {us:.0f} us/step, pair {pair_us:.0f}")
-        rows.append((integrator, pairsph, diffusion, us, pair_us, res["steps"], shell_line(v)))
+    for key in COST_COMBOS:
+        us, pair_us, steps, cmd, cpu = best[key]
+        log(f"  cost {' '.join(key)}: {us:.0f} us/step, pair {pair_us:.0f}, {cpu:.0f} % CPU")
+        rows.append((*key, us, pair_us, steps, cmd, cpu))
     return rows
 
 
@@ -250,12 +267,35 @@ def main() -> None:
                                      "exceeds its initial value by 2 % (the elastic energy of the compressed start is ~0.4 %)."), ""]
         md += ["Every number: " + "`" + shell_line(base_vars(case, "INTEGRATOR", "ALPHA",
                                                                "DIFFUSION", "CDT")) + "`", ""]
-    md += ["## Cost per step (tank, 780 fluid + 207 boundary atoms, c0 dt/h = 0.1, 1 s)", "",
-           "| integrator | pair | diffusion | us/step | pair us/step | steps | command |",
-           "|---|---|---|---|---|---|---|"]
-    for integrator, pairsph, diffusion, us, pair_us, steps, cmd in costs:
+    md += ["## Cost per step (tank at dx 0.025: 3120 fluid + 407 boundary atoms, 923 steps)", "",
+           "Wall time, least of 3 interleaved runs each. The machine is shared with other jobs: "
+           "'CPU' is the share of a core LAMMPS got in that run (its '% CPU use'); rows below "
+           "~95 % are slowed by other work and compare only roughly.", "",
+           "| integrator | pair | diffusion | us/step | pair us/step | CPU | steps | command |",
+           "|---|---|---|---|---|---|---|---|"]
+    for integrator, pairsph, diffusion, us, pair_us, steps, cmd, cpu in costs:
         md.append(f"| {integrator} | sph/{pairsph} | {diffusion} | {us:.0f} | {pair_us:.0f} | "
-                  f"{steps} | `{cmd}` |")
+                  f"{cpu:.0f} % | {steps} | `{cmd}` |")
+    cost = {(r[0], r[2]): r[3] for r in costs if r[1] == "wcsph"}
+    stock = next(r[3] for r in costs if r[1] == "taitwater")
+    if "tank" in cases:
+        md += ["", "## Cost per simulated second at the stable step (tank)", "",
+               "Cost of a step (pair sph/wcsph; the diffusion's cost from the pc rows) divided by "
+               "the largest stable step of the tank table, relative to LAMMPS' fix sph with the "
+               "stock pair sph/taitwater at its own stable step (no diffusion): how many times "
+               "faster each combination simulates the tank at rest.", "",
+               "| diffusion | alpha | " + " | ".join(SCHEMES) + " |",
+               "|---|---|" + "---|" * len(SCHEMES)]
+        for diffusion in ("none", "fourtakas"):
+            for alpha in alphas:
+                ref = limits["tank", "none", alpha, "sph"]["limit"]
+                cells = []
+                for sch in SCHEMES:
+                    lim = limits["tank", diffusion, alpha, sch]["limit"]
+                    c = cost[sch, "none"] * (cost["pc", diffusion] / cost["pc", "none"])
+                    cells.append("-" if not lim or not ref else f"{(stock / ref) / (c / lim):.1f}x")
+                dname = "none" if diffusion == "none" else "fourtakas 0.1"
+                md.append(f"| {dname} | {alpha} | " + " | ".join(cells) + " |")
     md += ["", "## 1D von Neumann analysis (`python scripts/stability_1d.py`)", "", "```",
            one_d.rstrip(), "```", "", "## Log", "", "```"] + lines + ["```", ""]
     args.out.parent.mkdir(parents=True, exist_ok=True)
