@@ -2,19 +2,21 @@
 """Von Neumann stability of WCSPH time integrators on a 1D lattice at rest.
 
 Linearises the SPH continuity and momentum equations of pair sph/taitwater (Tait EOS about
-rho0, p = 0; Monaghan viscosity, taken on every pair: the linear upper bound of its
-approaching-pairs switch; optional Molteni density diffusion) on an infinite 1D lattice of
-spacing dx, kernel support 2h, h = hfac dx. Each Fourier mode k gives a 2x2 system
+rho0, p = 0; Monaghan viscosity, which acts on approaching pairs only: taken linear on a
+fraction --switch of the pairs, 0.5 by default, 1 the upper bound; optional Molteni density
+diffusion) on an infinite 1D lattice of spacing dx, kernel support 2h, h = hfac dx. Each
+Fourier mode k gives a 2x2 system
 
     d rho/dt = i dx S(k) v - kappa(k) rho,   d v/dt = i dx c0^2 S(k) rho - nu(k) v
 
 (rho scaled by rho0). Every integrator below is applied to it with its own staggering of
 density and velocity at the force call, the amplification matrix of one step built, and its
-spectral radius maximised over k. The stable c0 dt / h is the largest value on a fine grid
-below which every grid value is stable.
+spectral radius maximised over k. The stable c0 dt / h is the largest value up to which
+every value is stable (a scan in steps of 0.01, then bisection to 1e-3).
 
     python scripts/stability_1d.py                 # table for alpha 0.1 0.05 0.02 0.01
     python scripts/stability_1d.py --alpha 0.05 --delta 0.1 --kernel cubic
+    python scripts/stability_1d.py --switch 1      # viscosity on every pair
 
 Schemes (dt is LAMMPS' time step; 'calls' is force evaluations per step):
   fixsph      LAMMPS fix sph: rho + dt/2 drho before the force, x a whole step (1 call)
