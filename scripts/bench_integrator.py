@@ -21,8 +21,9 @@ one. Symplectic's c0 dt / h is per LAMMPS step, i.e. per force evaluation (its o
 evaluations is 2 dt).
 
 Cost: each integrator (and the stock pair sph/taitwater) on the tank at dx 0.025 for 923
-steps, the least of 3 interleaved runs, microseconds per step and the pair's share from
-LAMMPS' timer breakdown; and the cost per simulated second at each one's stable step.
+steps: CPU microseconds per step (the run's CPU time less its set-up's), the least of 3
+interleaved runs, and the pair's share from LAMMPS' timer breakdown; and the cost per
+simulated second at each one's stable step.
 
     python scripts/bench_integrator.py                # everything (~1.5 h on one core)
     python scripts/bench_integrator.py --fresh        # ... ignoring the kept verdicts
@@ -35,6 +36,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -91,7 +93,9 @@ def run(vars_: dict) -> dict:
     """One LAMMPS run in a scratch directory: ke.dat, completion, timer breakdown."""
     with tempfile.TemporaryDirectory(prefix="bench_int_") as tmp:
         t0 = time.time()
+        c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         p = subprocess.run(command(vars_), cwd=tmp, env=env(), capture_output=True, text=True)
+        c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         wall = time.time() - t0
         log = (Path(tmp) / "log.lammps").read_text() if (Path(tmp) / "log.lammps").exists() else ""
         data = np.loadtxt(Path(tmp) / "ke.dat", ndmin=2) if (Path(tmp) / "ke.dat").exists() else \
@@ -109,6 +113,8 @@ def run(vars_: dict) -> dict:
         "pair": float(pair.group(1)) if pair else float("nan"),
         "cpu": float(cpu.group(1)) if cpu else float("nan"),
         "wall": wall,
+        # CPU time of the LAMMPS process: unlike wall time, not stretched by other jobs
+        "cpu_s": (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime),
     }
 
 
@@ -184,25 +190,28 @@ COST_COMBOS = [("sph", "taitwater", "none"), ("sph", "wcsph", "none"), ("pc", "w
 
 
 def cost_rows(log, repeats: int = 3) -> list[tuple]:
-    """Microseconds per step (total and pair) of each combination, the least of `repeats`
-    interleaved runs (the machine is shared: the least is the least disturbed)."""
-    best: dict[tuple, tuple[float, float, int, str, float]] = {}
+    """CPU microseconds per step of each combination: CPU time of a 923-step run less that of
+    the same input with no steps (set-up), the least of `repeats` interleaved runs; and the
+    pair's share of the step from LAMMPS' timer breakdown."""
+    best: dict[tuple, list] = {}
     for _ in range(repeats):
         for integrator, pairsph, diffusion in COST_COMBOS:
             v = base_vars("tank", integrator, 0.05, diffusion, 0.1)
             v.update(COST_CASE)
             v["pairsph"] = pairsph
             res = run(v)
-            us = 1e6 * res["loop"] / max(res["steps"], 1)
-            pair_us = 1e6 * res["pair"] / max(res["steps"], 1)
+            setup = run({**v, "tend": 0.0})
+            us = 1e6 * (res["cpu_s"] - setup["cpu_s"]) / max(res["steps"], 1)
+            share = res["pair"] / res["loop"]
             key = (integrator, pairsph, diffusion)
             if key not in best or us < best[key][0]:
-                best[key] = (us, pair_us, res["steps"], shell_line(v), res["cpu"])
+                best[key] = [us, share, res["steps"], shell_line(v), res["cpu"]]
     rows = []
     for key in COST_COMBOS:
-        us, pair_us, steps, cmd, cpu = best[key]
-        log(f"  cost {' '.join(key)}: {us:.0f} us/step, pair {pair_us:.0f}, {cpu:.0f} % CPU")
-        rows.append((*key, us, pair_us, steps, cmd, cpu))
+        us, share, steps, cmd, cpu = best[key]
+        log(f"  cost {' '.join(key)}: {us:.0f} us/step (CPU), pair {100 * share:.0f} %, "
+            f"LAMMPS got {cpu:.0f} % of a core")
+        rows.append((*key, us, us * share, steps, cmd, cpu))
     return rows
 
 
@@ -268,10 +277,11 @@ def main() -> None:
         md += ["Every number: " + "`" + shell_line(base_vars(case, "INTEGRATOR", "ALPHA",
                                                                "DIFFUSION", "CDT")) + "`", ""]
     md += ["## Cost per step (tank at dx 0.025: 3120 fluid + 407 boundary atoms, 923 steps)", "",
-           "Wall time, least of 3 interleaved runs each. The machine is shared with other jobs: "
-           "'CPU' is the share of a core LAMMPS got in that run (its '% CPU use'); rows below "
-           "~95 % are slowed by other work and compare only roughly.", "",
-           "| integrator | pair | diffusion | us/step | pair us/step | CPU | steps | command |",
+           "CPU time of the LAMMPS process per step (a 923-step run less the same input's set-up "
+           "alone), least of 3 interleaved runs; the pair's part from LAMMPS' timer breakdown. "
+           "CPU time, not wall time: the machine is shared with other jobs ('core' is the share "
+           "of a core LAMMPS got, its '% CPU use').", "",
+           "| integrator | pair | diffusion | CPU us/step | pair us/step | core | steps | command |",
            "|---|---|---|---|---|---|---|---|"]
     for integrator, pairsph, diffusion, us, pair_us, steps, cmd, cpu in costs:
         md.append(f"| {integrator} | sph/{pairsph} | {diffusion} | {us:.0f} | {pair_us:.0f} | "
