@@ -288,12 +288,17 @@ def main() -> None:
                   f"{cpu:.0f} % | {steps} | `{cmd}` |")
     cost = {(r[0], r[2]): r[3] for r in costs if r[1] == "wcsph"}
     stock = next(r[3] for r in costs if r[1] == "taitwater")
+    # the integrators' own costs differ by less than the measurement noise (same pair, same
+    # work per step): one cost per step for all, the mean of their rows without diffusion
+    step = float(np.mean([cost[sch, "none"] for sch in SCHEMES]))
     if "tank" in cases:
         md += ["", "## Cost per simulated second at the stable step (tank)", "",
-               "Cost of a step (pair sph/wcsph; the diffusion's cost from the pc rows) divided by "
-               "the largest stable step of the tank table, relative to LAMMPS' fix sph with the "
-               "stock pair sph/taitwater at its own stable step (no diffusion): how many times "
-               "faster each combination simulates the tank at rest.", "",
+               f"One cost per step for every integrator (the mean of their sph/wcsph rows "
+               f"without diffusion, {step:.0f} us: their differences are below the noise), times "
+               f"the diffusion's cost (pc rows), divided by the largest stable step of the tank "
+               f"table; relative to LAMMPS' fix sph with the stock pair sph/taitwater "
+               f"({stock:.0f} us) at its own stable step without diffusion: how many times "
+               f"faster each combination simulates the tank at rest.", "",
                "| diffusion | alpha | " + " | ".join(SCHEMES) + " |",
                "|---|---|" + "---|" * len(SCHEMES)]
         for diffusion in ("none", "fourtakas"):
@@ -302,7 +307,7 @@ def main() -> None:
                 cells = []
                 for sch in SCHEMES:
                     lim = limits["tank", diffusion, alpha, sch]["limit"]
-                    c = cost[sch, "none"] * (cost["pc", diffusion] / cost["pc", "none"])
+                    c = step * (cost["pc", diffusion] / cost["pc", "none"])
                     cells.append("-" if not lim or not ref else f"{(stock / ref) / (c / lim):.1f}x")
                 dname = "none" if diffusion == "none" else "fourtakas 0.1"
                 md.append(f"| {dname} | {alpha} | " + " | ".join(cells) + " |")
