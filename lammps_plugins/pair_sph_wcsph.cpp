@@ -25,11 +25,16 @@
    the result does not depend on which atom of a pair a list names first.
 
    One fused pass over the half list does force, drho, desph and the
-   diffusion term. p/rho^2 is computed once per step for owned and ghost
-   atoms (ghost rho is forward-communicated by atom_style sph), kernel and
-   gradient are polynomials in r, and per type-pair constants are set in
-   init_one. The j loop is written without early exits in its arithmetic
-   part so that the compiler can vectorise it; the scatter to j follows.
+   diffusion term. p/rho^2 (and 1/rho) are computed once per step for owned
+   and ghost atoms (ghost rho is forward-communicated by atom_style sph),
+   kernel and gradient are polynomials in r, the per type-pair constants
+   sit in one contiguous struct per type pair (set in init_one), the
+   viscosity takes one division. A blocked variant whose pair arithmetic
+   the compiler vectorised (compacted neighbours, then a branch-free loop,
+   then the scatter) executed more instructions (228 M against 186 M here,
+   stock sph/taitwater 235 M, 47 steps of 3575 atoms) and ran 1.2-1.45x
+   slower than this loop on the 2-core test machine: with SSE2 the gathers
+   of x, vest, rho and p/rho^2 cost more than the arithmetic they save.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_wcsph.h"
@@ -66,7 +71,7 @@ static constexpr int NBLOCK = 256;    // neighbours per vectorised block
 PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp) :
     Pair(lmp), rho0(nullptr), soundspeed(nullptr), B(nullptr), cut(nullptr), viscosity(nullptr),
     ddt(nullptr), wcoef(nullptr), hdiff(nullptr), eta2(nullptr), csum(nullptr), rhoH0(nullptr),
-    sH(nullptr), prho(nullptr), nmax_prho(0), want_viscmax(0), viscmax(0.0)
+    sH(nullptr), tpair(nullptr), prho(nullptr), nmax_prho(0), want_viscmax(0), viscmax(0.0)
 {
   if ((atom->esph_flag != 1) || (atom->rho_flag != 1) || (atom->vest_flag != 1))
     error->all(FLERR,
@@ -98,6 +103,7 @@ PairSPHWCSPH::~PairSPHWCSPH()
     memory->destroy(rho0);
     memory->destroy(soundspeed);
     memory->destroy(B);
+    memory->sfree(tpair);
   }
 }
 
@@ -242,16 +248,12 @@ template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSP
   const double *const pr = prho;
   const double *const irho = prho + nmax_prho;    // 1/rho, second half of the buffer
   const double gx = gvec[0], gy = gvec[1], gz = gvec[2];
+  const int nt1 = atom->ntypes + 1;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-
-  // one block of the i atom's neighbours within the support: index, separation, results
-  alignas(64) int bj[NBLOCK];
-  alignas(64) double bx[NBLOCK], by[NBLOCK], bz[NBLOCK], brsq[NBLOCK];
-  alignas(64) double bfp[NBLOCK], bdi[NBLOCK], bdj[NBLOCK], bde[NBLOCK];
   double vm = 0.0;
 
   for (int ii = 0; ii < inum; ii++) {
@@ -263,135 +265,75 @@ template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSP
     const double pri = pr[i];
     const double irhoi = (DIFF != DIFF_NONE) ? irho[i] : 0.0;
     const double mi = mass[itype];
-    const double *cutsqi = cutsq[itype];
+    const TypePair *const tpi = tpair + itype * nt1;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
 
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
 
-    for (int j0 = 0; j0 < jnum; j0 += NBLOCK) {
-      const int j1 = (j0 + NBLOCK < jnum) ? j0 + NBLOCK : jnum;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi - xx[3 * j];
+      const double dely = yi - xx[3 * j + 1];
+      const double delz = zi - xx[3 * j + 2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const TypePair &c = tpi[type[j]];
+      if (rsq >= c.cutsq) continue;
 
-      // 1. the neighbours within the support (the list holds the skin too), compacted
-      int n = 0;
-      int jt0 = -1, uniform = 1;
-      for (int jj = j0; jj < j1; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double delx = xi - xx[3 * j];
-        const double dely = yi - xx[3 * j + 1];
-        const double delz = zi - xx[3 * j + 2];
-        const double rsq = delx * delx + dely * dely + delz * delz;
-        const int jtype = type[j];
-        if (rsq < cutsqi[jtype]) {
-          if (jt0 < 0) jt0 = jtype;
-          uniform &= (jtype == jt0);
-          bj[n] = j;
-          bx[n] = delx;
-          by[n] = dely;
-          bz[n] = delz;
-          brsq[n] = rsq;
-          n++;
-        }
-      }
-      if (n == 0) continue;
-
-      // 2. the pair terms: arrays in, arrays out, no branches out of the loop. All j of
-      // one type (the bulk of a single fluid): constants hoisted; else gathered per j.
-      struct TypePair {
-        double H, wc, avisc, hd, eta2, rhoH, sH, mj;
-      };
-      auto constants = [&](const int jtype) {
-        return TypePair{cut[itype][jtype],
-                        wcoef[itype][jtype],
-                        viscosity[itype][jtype] * csum[itype][jtype],
-                        ddt[itype][jtype] * hdiff[itype][jtype],
-                        eta2[itype][jtype],
-                        rhoH0[itype][jtype],
-                        sH[itype][jtype],
-                        mass[jtype]};
-      };
-      auto terms = [&](const int k, const TypePair &c) {
-        const int j = bj[k];
-        const double delx = bx[k], dely = by[k], delz = bz[k], rsq = brsq[k];
-        const double H = c.H;
-        const double r = std::sqrt(rsq);
-        double wfd;
-        if (KERNEL == LUCY) {
-          const double d = H - r;
-          wfd = c.wc * d * d;
-        } else if (KERNEL == CUBIC) {
-          const double q = 2.0 * r / H;
-          const double t = 2.0 - q;
-          // q < 1: -3 + 9/4 q;  1 <= q < 2: -3/4 (2 - q)^2 / q
-          wfd = c.wc * ((q < 1.0) ? (-3.0 + 2.25 * q) : (-0.75 * t * t / q));
-        } else {
-          const double w = 1.0 - r / H;    // 1 - q/2
-          wfd = c.wc * w * w * w;
-        }
-        const double rhoj = rho[j];
-        const double mj = c.mj;
-        const double dvdr =
-            delx * (vxi - vv[3 * j]) + dely * (vyi - vv[3 * j + 1]) + delz * (vzi - vv[3 * j + 2]);
-        // Monaghan (1992) viscosity on approaching pairs, length = support (sph/taitwater's h):
-        // -alpha (c_i + c_j) [H dvdr / (r^2 + 0.01 H^2)] / (rho_i + rho_j), one division
-        const double fvisc =
-            (dvdr < 0.0) ? -c.avisc * H * dvdr / ((rsq + 0.01 * H * H) * (rhoi + rhoj)) : 0.0;
-        const double fpair = -mi * mj * (pri + pr[j] + fvisc) * wfd;
-        bfp[k] = fpair;
-        bde[k] = -0.5 * fpair * dvdr;
-        double di = mj * dvdr * wfd;
-        double dj = mi * dvdr * wfd;
-        if (DIFF != DIFF_NONE) {
-          double drh = rhoi - rhoj;
-          if (DIFF == DIFF_FOURTAKAS) {
-            const double s = c.sH * (gx * delx + gy * dely + gz * delz);
-            const double s2 = s * s;
-            drh -= c.rhoH * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
-          }
-          const double psi = c.hd * drh * rsq * wfd / (rsq + c.eta2);
-          di += psi * mj * irho[j];
-          dj -= psi * mi * irhoi;
-        }
-        if (VISCMAX) {
-          const double a = std::fabs(dvdr) / (rsq + c.eta2);
-          vm = (a > vm) ? a : vm;
-        }
-        bdi[k] = di;
-        bdj[k] = dj;
-      };
-      if (uniform) {
-        const TypePair c = constants(jt0);
-        for (int k = 0; k < n; k++) terms(k, c);
+      const double H = c.H;
+      const double r = std::sqrt(rsq);
+      double wfd;
+      if (KERNEL == LUCY) {
+        const double d = H - r;
+        wfd = c.wc * d * d;
+      } else if (KERNEL == CUBIC) {
+        const double q = 2.0 * r / H;
+        const double t = 2.0 - q;
+        // q < 1: -3 + 9/4 q;  1 <= q < 2: -3/4 (2 - q)^2 / q
+        wfd = c.wc * ((q < 1.0) ? (-3.0 + 2.25 * q) : (-0.75 * t * t / q));
       } else {
-        for (int k = 0; k < n; k++) terms(k, constants(type[bj[k]]));
+        const double w = 1.0 - r / H;    // 1 - q/2
+        wfd = c.wc * w * w * w;
       }
-
-      // 3. sums for i, scatter to j
-      for (int k = 0; k < n; k++) {
-        const int j = bj[k];
-        const double fpair = bfp[k];
-        fxi += bx[k] * fpair;
-        fyi += by[k] * fpair;
-        fzi += bz[k] * fpair;
-        drhoi += bdi[k];
-        desphi += bde[k];
-        if (NEWTON || j < nlocal) {
-          ff[3 * j] -= bx[k] * fpair;
-          ff[3 * j + 1] -= by[k] * fpair;
-          ff[3 * j + 2] -= bz[k] * fpair;
-          drho[j] += bdj[k];
-          desph[j] += bde[k];
+      const double rhoj = rho[j];
+      const double mj = c.mj;
+      const double dvdr =
+          delx * (vxi - vv[3 * j]) + dely * (vyi - vv[3 * j + 1]) + delz * (vzi - vv[3 * j + 2]);
+      // Monaghan (1992) viscosity on approaching pairs, length = support (sph/taitwater's h):
+      // -alpha (c_i + c_j) [H dvdr / (r^2 + 0.01 H^2)] / (rho_i + rho_j), one division
+      double fvisc = 0.0;
+      if (dvdr < 0.0) fvisc = -c.avisc * H * dvdr / ((rsq + 0.01 * H * H) * (rhoi + rhoj));
+      const double fpair = -mi * mj * (pri + pr[j] + fvisc) * wfd;
+      const double de = -0.5 * fpair * dvdr;
+      double dj = mi * dvdr * wfd;
+      fxi += delx * fpair;
+      fyi += dely * fpair;
+      fzi += delz * fpair;
+      drhoi += mj * dvdr * wfd;
+      desphi += de;
+      if (DIFF != DIFF_NONE) {
+        double drh = rhoi - rhoj;
+        if (DIFF == DIFF_FOURTAKAS) {
+          const double s = c.sH * (gx * delx + gy * dely + gz * delz);
+          const double s2 = s * s;
+          drh -= c.rhoH * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
         }
-        if (EVFLAG) {
-          ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, fpair, bx[k], by[k], bz[k]);
-          if (want_viscmax) {
-            const double dvdr = bx[k] * (vxi - vv[3 * j]) + by[k] * (vyi - vv[3 * j + 1]) +
-                bz[k] * (vzi - vv[3 * j + 2]);
-            const double a = std::fabs(dvdr) / (brsq[k] + eta2[itype][type[j]]);
-            vm = (a > vm) ? a : vm;
-          }
-        }
+        const double psi = c.hd * drh * rsq * wfd / (rsq + c.eta2);
+        drhoi += psi * mj * irho[j];
+        dj -= psi * mi * irhoi;
       }
+      if (VISCMAX || (EVFLAG && want_viscmax)) {
+        const double a = std::fabs(dvdr) / (rsq + c.eta2);
+        vm = (a > vm) ? a : vm;
+      }
+      if (NEWTON || j < nlocal) {
+        ff[3 * j] -= delx * fpair;
+        ff[3 * j + 1] -= dely * fpair;
+        ff[3 * j + 2] -= delz * fpair;
+        drho[j] += dj;
+        desph[j] += de;
+      }
+      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, fpair, delx, dely, delz);
     }
 
     ff[3 * i] += fxi;
@@ -423,6 +365,10 @@ void PairSPHWCSPH::allocate()
   memory->create(rho0, n + 1, "pair:rho0");
   memory->create(soundspeed, n + 1, "pair:soundspeed");
   memory->create(B, n + 1, "pair:B");
+  tpair =
+      static_cast<TypePair *>(memory->smalloc(sizeof(TypePair) * (n + 1) * (n + 1), "pair:tpair"));
+  for (int k = 0; k < (n + 1) * (n + 1); k++)
+    tpair[k] = TypePair{-1.0, 1.0, 0, 0, 0, 1, 0, 0, 0, 0};
   for (int i = 0; i <= n; i++) {
     rho0[i] = 1.0;    // types without coefficients: finite (unused) p/rho^2
     soundspeed[i] = B[i] = 0.0;
@@ -603,6 +549,20 @@ double PairSPHWCSPH::init_one(int i, int j)
                  "Pair sph/wcsph diffusion fourtakas: rho0 |g| support / B = {:.3g} for "
                  "types {} {} exceeds {} (c0 too small for this support and gravity)",
                  smax, i, j, SMAX);
+  }
+  const int nt1 = atom->ntypes + 1;
+  for (int a = 0; a < 2; a++) {
+    const int it = a ? j : i, jt = a ? i : j;
+    tpair[it * nt1 + jt] = TypePair{H * H,
+                                    H,
+                                    w,
+                                    viscosity[i][j] * csum[i][j],
+                                    ddt[i][j] * hdiff[i][j],
+                                    eta2[i][j],
+                                    rhoH0[i][j],
+                                    sH[i][j],
+                                    atom->mass[jt],
+                                    0.0};
   }
   return H;
 }

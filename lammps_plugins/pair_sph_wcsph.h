@@ -53,6 +53,12 @@ class PairSPHWCSPH : public Pair {
   double **rhoH0;    // reference density of the hydrostatic correction [mass/volume]
   double **sH;       // rho0 / B [time^2/length^2]: s = sH g.r_ij
 
+  // the per type-pair constants of the pair loop, one struct per (i type, j type), contiguous
+  struct TypePair {
+    double cutsq, H, wc, avisc, hd, eta2, rhoH, sH, mj, pad;
+  };
+  TypePair *tpair;    // [(ntypes + 1) * (ntypes + 1)]
+
   double *prho;    // p_i / rho_i^2 of owned and ghost atoms, once per step
   int nmax_prho;
 
