@@ -63,6 +63,10 @@ CACHE = ROOT / "results" / "scheme" / "bench_integrator.json"
 
 
 def lmp_exe() -> str:
+    """The LAMMPS executable of the lammps wheel itself, not the Python launcher in .venv/bin
+    (whose interpreter start-up would be counted in the CPU time of a run)."""
+    for cand in sorted((ROOT / ".venv" / "lib").glob("python3*/site-packages/lammps/lmp")):
+        return str(cand)
     exe = shutil.which("lmp", path=str(ROOT / ".venv" / "bin")) or shutil.which("lmp")
     if not exe:
         sys.exit("no lmp on PATH (make setup; source .venv/bin/activate)")
