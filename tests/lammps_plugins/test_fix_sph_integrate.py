@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from lmp_util import new_lammps
-from scheme_util import FLUME, read_dump, run_file, state, tait_energy
+from scheme_util import FLUME, TANK, read_dump, run_file, state, tait_energy
 
 RHO0, C0 = 1000.0, 20.0
 DX, NX = 0.05, 16
@@ -157,15 +157,12 @@ def test_paddle_with_lj_and_adami_walls_runs_and_moves_the_water(tmp_path, schem
     assert len(d) == len(s["id"])
 
 
-def test_cfl_sets_the_step_from_sound_speed_and_forces():
+def test_cfl_sets_the_step_from_sound_speed_and_forces(tmp_path):
     # a tank at rest: dt = C h / (c0 + h max|v.r|/(r^2+eta^2)) ~ C h / c0 (forces ~ g give
     # sqrt(h/g) >> h/c0); the fix's scalar is the dt of the current step
-    lmp = new_lammps()
+    lmp = run_file(TANK, {"integrator": "pc", "tend": 0.0, "dx": 0.05, "L": 1.0, "H": 0.5,
+                          "diffusion": "fourtakas"}, cwd=tmp_path)
     try:
-        for k, v in {"integrator": "pc", "tend": 0.0, "dx": 0.05, "L": 1.0, "H": 0.5,
-                     "diffusion": "fourtakas"}.items():
-            lmp.command(f"variable {k} index {v}")
-        lmp.file(str(FLUME.parents[2] / "inputs" / "bench" / "scheme_tank.in"))
         lmp.command("unfix integrate")
         lmp.command("fix integrate fluid sph/integrate cfl 0.3")
         lmp.command("run 200")
