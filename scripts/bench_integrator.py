@@ -274,10 +274,12 @@ def main() -> None:
                 dname = "none" if diffusion == "none" else "fourtakas 0.1"
                 md.append(f"| {dname} | {alpha} | " + " | ".join(cells) + " |")
         md.append("")
-        md += ["Criterion: " + ("the run completes and the mean kinetic energy over the last "
-                                "second is below half its mean over t = 0.5-1.5 s." if case == "tank"
-                                else "the run completes and kinetic + gravity energy never "
-                                     "exceeds its initial value by 2 % (the elastic energy of the compressed start is ~0.4 %)."), ""]
+        criterion = (
+            "the run completes and the mean kinetic energy over the last second is below half "
+            "its mean over t = 0.5-1.5 s." if case == "tank" else
+            "the run completes and kinetic + gravity energy never exceeds its initial value by "
+            "2 % (the elastic energy of the compressed start is ~0.4 %).")
+        md += ["Criterion: " + criterion, ""]
         md += ["Every number: " + "`" + shell_line(base_vars(case, "INTEGRATOR", "ALPHA",
                                                                "DIFFUSION", "CDT")) + "`", ""]
     md += ["## Cost per step (tank at dx 0.025: 3120 fluid + 407 boundary atoms, 923 steps)", "",
