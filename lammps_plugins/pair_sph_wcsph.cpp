@@ -33,7 +33,8 @@
    the compiler vectorised (compacted neighbours, then a branch-free loop,
    then the scatter) executed more instructions (228 M against 186 M here,
    stock sph/taitwater 235 M, 47 steps of 3575 atoms) and ran 1.2-1.45x
-   slower than this loop on the 2-core test machine: with SSE2 the gathers
+   slower than this loop on the 2-core test machine (this one: 1.5x less
+   CPU than stock): with SSE2 the gathers
    of x, vest, rho and p/rho^2 cost more than the arithmetic they save.
 ------------------------------------------------------------------------- */
 

@@ -219,6 +219,31 @@ def cost_rows(log, repeats: int = 3) -> list[tuple]:
     return rows
 
 
+PAIR_CASE = {"case": "tank", "L": 4.0, "H": 1.0, "dx": 0.0125, "tend": 0.01}  # 26,671 atoms
+
+
+def pair_speed(log, repeats: int = 3) -> list[tuple]:
+    """CPU time per step of fix sph with stock pair sph/taitwater and with pair sph/wcsph
+    (Lucy, no diffusion) on a larger tank (25,600 fluid atoms, 183 steps), least of `repeats`
+    interleaved runs each, the set-up subtracted as in cost_rows."""
+    best: dict[str, tuple[float, float, str]] = {}
+    for _ in range(repeats):
+        for pairsph in ("taitwater", "wcsph"):
+            v = base_vars("tank", "sph", 0.05, "none", 0.1)
+            v.update(PAIR_CASE)
+            v["pairsph"] = pairsph
+            res = run(v)
+            setup = run({**v, "tend": 0.0})
+            us = 1e6 * (res["cpu_s"] - setup["cpu_s"]) / max(res["steps"], 1)
+            if pairsph not in best or us < best[pairsph][0]:
+                best[pairsph] = (us, res["pair"] / res["loop"], shell_line(v))
+    rows = []
+    for pairsph, (us, share, cmd) in best.items():
+        log(f"  pair speed sph/{pairsph}: {us:.0f} us/step (CPU), pair {100 * share:.0f} %")
+        rows.append((pairsph, us, us * share, cmd))
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="alpha 0.05, tank only (a check)")
@@ -245,6 +270,7 @@ def main() -> None:
                     limits[case, diffusion, alpha, integrator] = scan(case, integrator, alpha,
                                                                       diffusion, log, cache)
     costs = cost_rows(log)
+    speed = pair_speed(log)
     one_d = subprocess.run([sys.executable, str(ROOT / "scripts" / "stability_1d.py")],
                            capture_output=True, text=True, check=True).stdout
 
@@ -317,6 +343,15 @@ def main() -> None:
                     cells.append("-" if not lim or not ref else f"{(stock / ref) / (c / lim):.1f}x")
                 dname = "none" if diffusion == "none" else "fourtakas 0.1"
                 md.append(f"| {dname} | {alpha} | " + " | ".join(cells) + " |")
+    md += ["", "## Pair sph/wcsph against stock sph/taitwater (larger tank)", "",
+           "fix sph, Lucy kernel, no diffusion, 26,671 atoms (25,600 fluid), 183 steps; CPU time "
+           "per step as above, least of 3 interleaved runs.", "",
+           "| pair | CPU us/step | pair us/step | command |", "|---|---|---|---|"]
+    for pairsph, us, pair_us, cmd in speed:
+        md.append(f"| sph/{pairsph} | {us:.0f} | {pair_us:.0f} | `{cmd}` |")
+    ratio = speed[0][2] / speed[1][2]
+    md += ["", f"Pair sph/wcsph takes {ratio:.2f}x less CPU time per step than stock "
+               f"sph/taitwater here ({speed[0][1] / speed[1][1]:.2f}x for the whole step)."]
     md += ["", "## 1D von Neumann analysis (`python scripts/stability_1d.py`)", "", "```",
            one_d.rstrip(), "```", "", "## Log", "", "```"] + lines + ["```", ""]
     args.out.parent.mkdir(parents=True, exist_ok=True)
