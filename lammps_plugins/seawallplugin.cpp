@@ -6,10 +6,12 @@
 #include "lammpsplugin.h"
 
 #include "fix_sph_guard.h"
+#include "fix_sph_integrate.h"
 #include "fix_sph_wall_pressure.h"
 #include "fix_wall_sph_lj.h"
 #include "fix_wave_paddle.h"
 #include "pair_sph_taitwater_cubic.h"
+#include "pair_sph_wcsph.h"
 
 using namespace LAMMPS_NS;
 
@@ -37,9 +39,19 @@ static void *sph_taitwater_cubic_creator(void *lmp)
   return new PairSPHTaitwaterCubic(static_cast<LAMMPS *>(lmp));
 }
 
+static void *sph_wcsph_creator(void *lmp)
+{
+  return new PairSPHWCSPH(static_cast<LAMMPS *>(lmp));
+}
+
 static void *sph_guard_creator(void *lmp, int argc, char **argv)
 {
   return new FixSPHGuard(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
+static void *sph_integrate_creator(void *lmp, int argc, char **argv)
+{
+  return new FixSPHIntegrate(static_cast<LAMMPS *>(lmp), argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -71,9 +83,21 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.creator.v2 = &sph_guard_creator;
   (*register_plugin)(&plugin, lmp);
 
+  plugin.name = "sph/integrate";
+  plugin.info = "seawall: WCSPH time integration with x, vest and rho consistent at the force "
+                "call (pc, symplectic, verlet)";
+  plugin.creator.v2 = &sph_integrate_creator;
+  (*register_plugin)(&plugin, lmp);
+
   plugin.style = "pair";
   plugin.name = "sph/taitwater/cubic";
   plugin.info = "seawall: WCSPH Tait water (pair sph/taitwater physics) with the cubic spline kernel (eq. 2)";
   plugin.creator.v1 = &sph_taitwater_cubic_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/wcsph";
+  plugin.info = "seawall: WCSPH Tait water, Lucy/cubic/Wendland kernels, density diffusion "
+                "(Molteni & Colagrossi 2009, Fourtakas et al. 2019)";
+  plugin.creator.v1 = &sph_wcsph_creator;
   (*register_plugin)(&plugin, lmp);
 }
