@@ -175,7 +175,7 @@ def relerr(a: np.ndarray, b: np.ndarray) -> float:
 
 def main() -> None:
     sys.path.insert(0, str(ROOT / "tests"))
-    from lmp_util import new_lammps  # noqa: E402
+    from testkit.lammps import new_lammps  # noqa: E402
 
     cfg = configuration()
     f_stock, d_stock = lammps_forces(cfg, "sph/taitwater", new_lammps)

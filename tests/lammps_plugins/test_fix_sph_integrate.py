@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from lmp_util import new_lammps
-from scheme_util import FLUME, TANK, read_dump, run_file, state, tait_energy
+from testkit.lammps import new_lammps
+from testkit.scheme import FLUME, TANK, read_dump, run_file, state, tait_energy
 
 RHO0, C0 = 1000.0, 20.0
 DX, NX = 0.05, 16

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from lmp_util import new_lammps
+from testkit.lammps import new_lammps
 
 ROOT = Path(__file__).resolve().parents[2]
 REF = json.loads((ROOT / "tests" / "data" / "sph_wcsph_reference.json").read_text())

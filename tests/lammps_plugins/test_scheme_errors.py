@@ -4,7 +4,7 @@ the style and the bad value."""
 from __future__ import annotations
 
 import pytest
-from lmp_util import box_2d, lammps_error, new_lammps
+from testkit.lammps import box_2d, lammps_error, new_lammps
 
 ATOMS = """
 mass * 1.0

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scheme_util import FLUME, mpirun, read_dump, run_file
+from testkit.scheme import FLUME, mpirun, read_dump, run_file
 
 
 # Two set-ups: the moving paddle with LJ walls, and Adami wall layers (diffusion on fluid-wall

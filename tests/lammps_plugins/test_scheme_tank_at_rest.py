@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scheme_util import TANK, run_file
+from testkit.scheme import TANK, run_file
 
 SMALL = {"L": 1.0, "H": 0.5, "c0": 25.0, "dx": 0.05, "out_dt": 0.01}
 

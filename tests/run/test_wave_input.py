@@ -7,6 +7,8 @@ directory holds it (wave.in and wave/*.in copied there, ``-var wavedir wave``).
 
 from __future__ import annotations
 
+import re
+
 import shutil
 from pathlib import Path
 
@@ -21,7 +23,7 @@ from testkit import ROOT, SCENES
 WAVE_IN = ROOT / "inputs" / "wave.in"
 PARTS = ROOT / "inputs" / "wave"
 HAND_DX = 0.1  # wave.in's default: the paper scene at a coarse dx
-TEXT_VARS = ("pairsph", "walldump", "gauge_sel")  # the -var values that are not numbers
+TEXT_VARS = ("pairsph", "walldump", "gauge_sel", "kernel", "diffusion", "integrator")  # not numbers
 
 
 def checkout_layout(dest: Path) -> Path:
@@ -157,6 +159,35 @@ def test_cubic_kernel_scene_runs_the_cubic_pair_style(tmp_path, treatment):
     assert float(np.max(thermo["v_vmax_now"])) < 0.1 * np.sqrt(scene.fluid.g * H)
 
 
+@pytest.mark.parametrize("treatment", ["lj", "lj+adami"])
+def test_a_pc_ddt_scene_runs_pair_sph_wcsph_and_fix_sph_integrate(tmp_path, treatment):
+    """scheme pc-ddt: pair sph/wcsph with the Fourtakas diffusion (gravity from the scene) on
+    every SPH type pair, fix sph/integrate pc defined before fix sph/wall/pressure; with the
+    scheme's own walls (lj+adami) the tank at rest stays at rest for 300 steps at its larger
+    CFL number. (With LJ walls only, its low viscosity lets the start lattice's settling
+    against the walls reach 0.55 m/s at 0.2 s before it decays: not this scheme's walls.)"""
+    scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
+        {"scheme.name": "pc-ddt", "walls.treatment": treatment})
+    v = lammps_vars(scene)
+    assert (v["pairsph"], v["integrator"], v["diffusion"]) == ("sph/wcsph", "pc", "fourtakas")
+    as_run_dir(tmp_path, {**v, "run_steps": 300}, timeout=300)
+    executed = (tmp_path / "log.lammps").read_text().splitlines()
+    text = "\n".join(executed)
+    assert re.search(r"^pair_style   hybrid sph/wcsph kernel lucy diffusion fourtakas delta 0\.1 "
+                     r"gravity 0\.0 -9\.81(00+\d*)? 0\.0 zero \S+$", text, re.M), text
+    coeffs = [line for line in executed if line.startswith("pair_coeff") and "sph/" in line]
+    assert coeffs and all("sph/wcsph" in line for line in coeffs)
+    fixes = [line.split()[1] for line in executed if line.startswith("fix ")]
+    assert "fix integrate fluid sph/integrate scheme pc" in text
+    if treatment == "lj+adami":
+        assert fixes.index("integrate") < fixes.index("adami")
+    thermo = parse_thermo(text)[-1]
+    assert thermo["Atoms"][-1] == thermo["Atoms"][0]
+    if treatment == "lj+adami":
+        assert float(np.max(thermo["v_vmax_now"])) < 0.1 * np.sqrt(scene.fluid.g
+                                                                  * scene.geometry.ds)
+
+
 def test_gauges_dump_only_the_bands_around_each_gauge(tmp_path):
     """output.gauges: wave.in dumps the fluid within 2h + dx of each gauge x, every
     gauge_every steps (dump.gauge.lammpstrj), and nothing else."""
@@ -212,6 +243,12 @@ BAD_VARS = [
     ("p1", "3", "must be > p2 = 4.0"),
     ("r0", "0.01", "must be in [dx/2, 2h] = [0.05, 0.26] m"), ("r0", "0.5", "[dx/2, 2h]"),
     ("bspace", "0.2", "must be in (0, dx = 0.1] m"), ("bspace", "0", "(0, dx = 0.1] m"),
+    ("integrator", "euler", "must be sph, pc, symplectic or verlet"),
+    ("kernel", "gauss", "must be lucy, cubic or wendland"),
+    ("diffusion", "strong", "must be none, molteni or fourtakas"),
+    ("diffusion", "fourtakas", "must be none with pairsph = sph/taitwater"),
+    ("kernel", "wendland", "must be lucy or cubic with pairsph = sph/taitwater"),
+    ("delta", "0", "must be in (0, 1]"),
     ("adami", "2", "must be 0 (LJ walls only) or 1"),
     ("tend", "0", "must be > 0 s"), ("tend", "-40", "must be > 0 s"),
     ("cfl", "-0.1", "must be in (0, 1]"), ("cfl", "2", "must be in (0, 1]"),

@@ -9,9 +9,10 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
-from lmp_util import new_lammps
 
-ROOT = Path(__file__).resolve().parents[2]
+from testkit import ROOT
+from testkit.lammps import new_lammps
+
 FLUME = ROOT / "tests" / "inputs" / "scheme_flume.in"
 TANK = ROOT / "inputs" / "bench" / "scheme_tank.in"
 RHO0 = 1000.0
