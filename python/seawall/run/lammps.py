@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from seawall.errors import RunFailed
+from seawall.run.log import parse_thermo  # noqa: F401  (its home is seawall.run.log)
 from seawall.run.runtime import executable, lammps_env
 
 LOG_TAIL_LINES = 40
@@ -103,24 +104,3 @@ def run_lammps(*, input: Path | str, cwd: Path | str, np: int = 1,
                           returncode=returncode, log_tail=log_tail, command=cmd)
     return LammpsRun(command=cmd, cwd=cwd, log=cwd / log, wall_time=elapsed)
 
-
-def parse_thermo(text: str) -> list[dict[str, list[float]]]:
-    """Thermo blocks of a LAMMPS log: one {column: values} dict per `run` (header `Step ...`)."""
-    blocks: list[dict[str, list[float]]] = []
-    columns: list[str] | None = None
-    for line in text.splitlines():
-        words = line.split()
-        if words[:1] == ["Step"]:
-            columns = words
-            blocks.append({c: [] for c in columns})
-        elif columns is not None:
-            if line.startswith("Loop time") or line.startswith("ERROR") or len(words) != len(columns):
-                columns = None if not line.startswith("WARNING") else columns
-                continue
-            try:
-                values = [float(w) for w in words]
-            except ValueError:
-                continue
-            for c, v in zip(columns, values):
-                blocks[-1][c].append(v)
-    return blocks
