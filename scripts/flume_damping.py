@@ -18,7 +18,9 @@ import time
 from pathlib import Path
 
 from seawall.run.runtime import repo_root
-from seawall.studies import validation
+from seawall.scene import derived
+from seawall.studies.validation.common import SIZES, case_scene, tprefix
+from seawall.studies.validation.flume import flume_case
 
 VARIANTS = (  # (walls.treatment, fluid.mach)
     ("lj", 0.1), ("lj", 0.2), ("lj+adami", 0.1), ("lj+adami", 0.2))
@@ -26,28 +28,28 @@ VARIANTS = (  # (walls.treatment, fluid.mach)
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--dx", type=float, default=validation.SIZES["ci"]["flume"][0],
+    ap.add_argument("--dx", type=float, default=SIZES["ci"]["flume"][0],
                     help="particle spacing [m] (default: the ci flume's)")
     ap.add_argument("--out", type=Path, default=repo_root() / "runs" / "flume_damping")
     ap.add_argument("--results", type=Path, default=repo_root() / "results" / "flume_damping.md")
     args = ap.parse_args(argv)
     rows = []
     for treatment, mach in VARIANTS:
-        scene = validation.case_scene("flume", "flume_biesel", "ci").replace(
+        scene = case_scene("flume", "flume_biesel", "ci").replace(
             {"resolution.dx": args.dx, "walls.treatment": treatment, "fluid.mach": mach})
         out = args.out / f"{treatment.replace('+', '_')}_mach{mach:g}"
         out.mkdir(parents=True, exist_ok=True)
         start = time.perf_counter()
-        rep = validation._flume_one(None, scene, out, treatment)
+        rep = flume_case(None, scene, out, treatment)
         wall = time.perf_counter() - start
-        tp = validation._tprefix(treatment)
+        tp = tprefix(treatment)
 
         def value(start: str) -> float:
             return next((m.value for m in rep.metrics if m.name.startswith(tp + start)),
                         float("nan"))
 
         heights = [m.value for m in rep.metrics if m.name.startswith(tp + "H at ")]
-        rows.append((treatment, mach, validation.derived(scene)["c0"], heights,
+        rows.append((treatment, mach, derived(scene)["c0"], heights,
                      value("measured height ratio"), value("equivalent viscosity"),
                      value("artificial viscosity"), wall))
         print(rows[-1], flush=True)

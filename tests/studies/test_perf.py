@@ -19,82 +19,8 @@ from seawall.reduce.reduction import reduce_run
 from seawall.run.pipeline import wave_input
 from seawall.studies import perf as P
 from testkit import SCENES
+from testkit.logs import LOG
 from testkit.dumps import lattice, write_dump, write_run_dir
-
-LOG = """LAMMPS (22 Jul 2025 - Update 4)
-   Step          Time           CPU
-         0   0              0
-      1000   0.1            0.5
-      2000   0.2            1.25
-      4000   0.4            3.25
-Loop time of 3.25 on 2 procs for 4000 steps with 7694 atoms
-
-98.1% CPU use with 2 MPI tasks x 1 OpenMP threads
-
-MPI task timing breakdown:
-Section |  min time  |  avg time  |  max time  |%varavg| %total
----------------------------------------------------------------
-Pair    | 2.1        | 2.2        | 2.3        |   4.5 | 67.69
-Neigh   | 0.3        | 0.31       | 0.32       |   1.0 |  9.54
-Comm    | 0.2        | 0.3        | 0.4        |  33.3 |  9.23
-Output  | 0.01       | 0.0125     | 0.015      |   5.0 |  0.38
-Modify  | 0.3        | 0.35       | 0.4        |  10.0 | 10.77
-Other   |            | 0.0775     |            |       |  2.38
-
-Nlocal:           3847 ave        3933 max        3761 min
-Histogram: 1 0 0 0 0 0 0 0 0 1
-
-Total # of neighbors = 0
-Neighbor list builds = 235
-Dangerous builds = 0
-Total wall time: 0:00:04
-"""
-
-SECOND_RUN = """Loop time of 1.5 on 1 procs for 100 steps with 50 atoms
-
-MPI task timing breakdown:
-Section |  min time  |  avg time  |  max time  |%varavg| %total
----------------------------------------------------------------
-Pair    | 1.2        | 1.2        | 1.2        |   0.0 | 80.00
-Other   |            | 0.3        |            |       | 20.00
-
-Neighbor list builds = 4
-Dangerous builds not checked
-"""
-
-
-def test_breakdown_of_a_log():
-    (t,) = P.parse_timing(LOG)
-    assert (t.loop_time, t.procs, t.steps, t.atoms) == (3.25, 2, 4000, 7694)
-    assert t.steps_per_s == pytest.approx(4000 / 3.25)
-    assert list(t.percent) == ["Pair", "Neigh", "Comm", "Output", "Modify", "Other"]
-    assert t.percent["Pair"] == 67.69 and t.percent["Other"] == 2.38
-    assert t.seconds["Comm"] == 0.3 and t.seconds["Other"] == 0.0775  # avg over ranks
-    assert sum(t.percent.values()) == pytest.approx(99.99)
-    assert (t.neighbor_builds, t.dangerous_builds) == (235, 0)
-    assert t.cpu_use == 98.1
-
-
-def test_breakdown_of_each_run_in_a_log(tmp_path):
-    runs = P.parse_timing(LOG + SECOND_RUN)
-    assert [r.steps for r in runs] == [4000, 100]
-    assert runs[1].percent == {"Pair": 80.0, "Other": 20.0}
-    assert runs[1].dangerous_builds is None  # "not checked"
-    assert runs[1].cpu_use is None
-    assert runs[0].percent["Modify"] == 10.77  # the second run's rows stay in the second
-    (tmp_path / "log.lammps").write_text(LOG + SECOND_RUN)
-    assert P.last_timing(tmp_path / "log.lammps").steps == 100
-
-
-def test_breakdown_errors(tmp_path):
-    assert P.parse_timing("no run here") == []
-    (tmp_path / "log.lammps").write_text("ERROR: Lost atoms\n")
-    with pytest.raises(ValueError, match="no 'Loop time of' line"):
-        P.last_timing(tmp_path / "log.lammps")
-    broken = LOG.replace("Neigh   | 0.3        | 0.31", "Neigh   | 0.3 0.31")
-    with pytest.raises(ValueError, match="Neigh .*expected 6 '\\|' fields"):
-        P.parse_timing(broken)
-
 
 def test_slowdown_of_a_whole_run_against_its_first_steps():
     s = P.slowdown(LOG, 2000)

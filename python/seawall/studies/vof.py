@@ -33,8 +33,9 @@ from seawall.foam import case as fc
 from seawall.io.results import RunResults, read_results
 from seawall.reduce.figures import PAPER_TIMES
 from seawall.scene import Scene, geometry, load_scene
-from seawall.studies.validation import (SIZES, CaseReport, Metric, data_rows, first_rise,
-                                        front_metric, plot_front, scene_file)
+from seawall.studies.harness import CaseReport, Metric
+from seawall.studies.metrics import data_rows, first_rise, front_metric, plot_front
+from seawall.studies.validation.common import SIZES, scene_file
 from seawall.studies.validation import write_report as write_validation_report
 
 SEAWALL_SCENES = ("seawall_paper", "seawall_regular")

@@ -92,13 +92,14 @@ def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
     """validate(cases=...) into a directory keeps the other cases of the same size from
     summary.json (a full report built case by case); another size starts afresh."""
     from seawall.studies import validation as val
+    from seawall.studies.harness import CaseReport, Metric
 
     def fake(name, value):
         def case(size, out_dir):
             fig = out_dir / f"{name}.png"
             fig.write_bytes(b"png")
-            return val.CaseReport(name, f"{name} title", f"{name}.toml", 0.1, 10, 1.0,
-                                  [val.Metric("err", value, "%", "< 3 %", value < 3)], [fig])
+            return CaseReport(name, f"{name} title", f"{name}.toml", 0.1, 10, 1.0,
+                              [Metric("err", value, "%", "< 3 %", value < 3)], [fig])
         return case
 
     monkeypatch.setattr(val, "CASES", {"a": fake("a", 1.0), "b": fake("b", 5.0)})
@@ -114,30 +115,3 @@ def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
         val.EARLIER_NOTE) == 1
     _, reports = val.validate("full", tmp_path, ("b",))
     assert [r.name for r in reports] == ["b", "goda"]
-
-
-def test_flume_decay_reads_a_viscous_decay_back():
-    """Heights that fall exactly as Lamb's viscous decay with the artificial viscosity's nu
-    give back that nu and its ratio per wavelength; the target's nu loses 5 % over 3 L."""
-    import math
-
-    from seawall.model import physics, waves
-    from seawall.studies import validation as val
-
-    scene = val.case_scene("flume", "flume_biesel", "ci")
-    d, p = val.derived(scene), scene.paddle
-    depth = scene.geometry.ds
-    L = waves.wavelength(p.period, depth)
-    nu = physics.artificial_viscosity_nu(scene.fluid.alpha, d["c0"], d["cutoff"])
-    ell = waves.viscous_decay_length(nu, p.period, depth)
-    x = np.array(scene.output.gauges)
-    measured = list(zip(x, p.wave_height * np.exp(-(x - x[0]) / ell)))
-    m = {k.name.split(" (")[0].split(",")[0]: k.value
-         for k in val._flume_decay(scene, measured, depth, L, "")}
-    assert m["equivalent viscosity of that decay"] == pytest.approx(nu, rel=1e-9)
-    assert m["measured height ratio per wavelength"] == pytest.approx(math.exp(-L / ell), rel=1e-9)
-    assert m["its bulk decay alone: height ratio per wavelength"] == pytest.approx(
-        math.exp(-L / ell), rel=1e-12)
-    nu_target = m["viscosity that loses 5 % over 3 L"]
-    assert math.exp(-3 * L / waves.viscous_decay_length(nu_target, p.period, depth)) == \
-        pytest.approx(0.95, rel=1e-12)

@@ -1,0 +1,178 @@
+"""The metrics against experiments and theory, one definition each, for every study that
+measures them (validation, the trade study, the VOF referee).
+
+- the dam-break surge front against Martin & Moyce (1952): :func:`front_error`,
+  :func:`front_metric`, :func:`plot_front`;
+- the dam-break wall pressure P1 against Buchner (2002): :func:`p1_errors`;
+- the still tank's wall pressure against rho0 g (H - z): :func:`hydrostatic_error`.
+
+The reference data are CSV files of python/seawall/data (:func:`data_rows`).
+"""
+
+from __future__ import annotations
+
+import csv
+import warnings
+from dataclasses import dataclass
+from importlib import resources
+
+import numpy as np
+
+from seawall.studies.harness import Metric
+
+MARTIN_MOYCE = "ocellaris_martin_moyce_table2_surge_front.csv"
+BUCHNER_P1 = "trixi_buchner2002_P1_pressure.csv"
+FRONT_T_MAX = 3.0          # the front is compared over T = t sqrt(2g/a) <= 3
+P1_RISE_LEVEL = 0.1        # p / (rho g H) that marks the first rise
+P1_PLATEAU = (3.0, 5.0)    # the plateau window in t sqrt(g/H)
+
+
+def data_rows(name: str) -> np.ndarray:
+    """A reference CSV of python/seawall/data (comment lines '#'), as a float array."""
+    text = resources.files("seawall.data").joinpath(name).read_text()
+    lines = [line for line in text.splitlines() if line.strip() and not line.startswith("#")]
+    return np.array([[float(v) for v in row] for row in csv.reader(lines[1:])])
+
+
+def first_rise(t: np.ndarray, p: np.ndarray, level: float = P1_RISE_LEVEL) -> float:
+    """First time the series exceeds `level` (linear interpolation; NaN = 0)."""
+    p = np.nan_to_num(p, nan=0.0)
+    above = np.flatnonzero(p > level)
+    if len(above) == 0:
+        return float("nan")
+    i = above[0]
+    if i == 0:
+        return float(t[0])
+    return float(t[i - 1] + (level - p[i - 1]) * (t[i] - t[i - 1]) / (p[i] - p[i - 1]))
+
+
+# --------------------------------------------------------------------------------------------
+# the surge front (Martin & Moyce)
+# --------------------------------------------------------------------------------------------
+
+def front_error(T: np.ndarray, Z: np.ndarray, t_max: float = FRONT_T_MAX
+                ) -> tuple[float, np.ndarray]:
+    """Mean relative error of the front Z = x_front / a against Martin & Moyce at their times
+    T = t sqrt(2g/a) <= t_max, and Z interpolated to those times.
+
+    Parameters
+    ----------
+    T, Z : array
+        The front series in Martin & Moyce's variables [-].
+    t_max : float
+        The last reference time compared [-].
+
+    Returns
+    -------
+    (float, array)
+        mean |Z - Z_exp| / Z_exp [-], and Z at the reference times [-].
+    """
+    ref = data_rows(MARTIN_MOYCE)
+    ref = ref[ref[:, 0] <= t_max]
+    Zs = np.interp(ref[:, 0], T, Z)
+    return float(np.mean(np.abs(Zs - ref[:, 1]) / ref[:, 1])), Zs
+
+
+def front_metric(T: np.ndarray, Z: np.ndarray) -> Metric:
+    """The front's :func:`front_error` over T <= 3 as a Metric [%], target 5 % (any code's
+    front series in Martin & Moyce's variables T = t sqrt(2g/a), Z = x/a)."""
+    err, _ = front_error(T, Z)
+    return Metric("mean |Z - Z_exp| / Z_exp over T <= 3", 100 * err, "%", "<= 5 %", err <= 0.05)
+
+
+def plot_front(ax, T: np.ndarray, Z: np.ndarray, label: str) -> None:
+    """The front series against Martin & Moyce on `ax` (axes, labels, legend)."""
+    ref = data_rows(MARTIN_MOYCE)
+    ax.plot(T, Z, label=label)
+    ax.plot(ref[:, 0], ref[:, 1], "ko", label="Martin & Moyce (1952), n^2 = 2")
+    ax.set_xlim(0, max(3.5, float(ref[:, 0].max())))
+    ax.set_ylim(1, 4.5)
+    ax.set_xlabel("T = t sqrt(2g/a) [-]")
+    ax.set_ylabel("Z = x_front / a [-]")
+    ax.legend()
+    ax.grid(alpha=0.3)
+
+
+# --------------------------------------------------------------------------------------------
+# the wall pressure P1 (Buchner)
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class P1Errors:
+    """A P1 series against Buchner's.
+
+    Attributes
+    ----------
+    rise, rise_exp : float
+        First rise above p / (rho g H) = 0.1, measured and in the experiment [t sqrt(g/H)].
+    rise_error : float
+        |rise - rise_exp| / rise_exp [-].
+    plateau, plateau_exp : float
+        Mean p / (rho g H) over the plateau 3 <= t sqrt(g/H) <= 5 (dry samples as 0),
+        measured and in the experiment [-].
+    plateau_error : float
+        |plateau - plateau_exp| / plateau_exp [-].
+    """
+    rise: float
+    rise_exp: float
+    rise_error: float
+    plateau: float
+    plateau_exp: float
+    plateau_error: float
+
+
+def buchner_reference() -> tuple[np.ndarray, float, float]:
+    """Buchner's P1 rows (t sqrt(g/H), p / rho g H), its first rise and its plateau mean."""
+    ref = data_rows(BUCHNER_P1)
+    plateau = (ref[:, 0] >= P1_PLATEAU[0]) & (ref[:, 0] <= P1_PLATEAU[1])
+    return ref, first_rise(ref[:, 0], ref[:, 1]), float(ref[plateau, 1].mean())
+
+
+def p1_errors(ts: np.ndarray, p: np.ndarray) -> P1Errors:
+    """The first-rise and plateau errors of the P1 series p / (rho g H) [-] at the times
+    ts = t sqrt(g/H) [-] (NaN = a dry probe) against Buchner (2002)."""
+    _, rise_exp, plateau_exp = buchner_reference()
+    rise = first_rise(ts, p)
+    sel = (ts >= P1_PLATEAU[0]) & (ts <= P1_PLATEAU[1])
+    mean = float(np.mean(np.where(np.isfinite(p[sel]), p[sel], 0.0)))  # dry = 0
+    return P1Errors(rise, rise_exp, abs(rise - rise_exp) / rise_exp, mean, plateau_exp,
+                    abs(mean - plateau_exp) / plateau_exp)
+
+
+# --------------------------------------------------------------------------------------------
+# the still tank's wall pressure
+# --------------------------------------------------------------------------------------------
+
+def hydrostatic_error(t: np.ndarray, z: np.ndarray, p: np.ndarray, *, depth: float,
+                      rho_g: float, h: float, window: float) -> tuple[float, np.ndarray]:
+    """The wall-pressure profile's largest deviation from rho g (H - z).
+
+    Parameters
+    ----------
+    t : array [nt]
+        Times [s].
+    z : array [nz]
+        Probe heights above the bed [m].
+    p : array [nt, nz]
+        Wall pressure [Pa] (NaN: a dry probe).
+    depth : float
+        Still-water depth H [m].
+    rho_g : float
+        rho0 g [Pa/m].
+    h : float
+        Smoothing length [m]: the probes in the top 2h (the free surface's kernel deficit)
+        are left out.
+    window : float
+        The profile is the mean over the last `window` seconds [s].
+
+    Returns
+    -------
+    (float, array)
+        max |p - rho g (H - z)| / (rho g H) over the probes compared [-], and the mean
+        profile [Pa].
+    """
+    keep = z <= depth - 2.0 * h
+    with warnings.catch_warnings():  # probes above the water are NaN (dry) in every frame
+        warnings.simplefilter("ignore", RuntimeWarning)
+        mean = np.nanmean(p[t >= t[-1] - window], axis=0)
+    return float(np.nanmax(np.abs(mean - rho_g * (depth - z))[keep] / (rho_g * depth))), mean

@@ -1,0 +1,122 @@
+"""What the validation cases share: sizes, scenes, the wall treatments compared, a run, and
+the wall-pressure estimators every wall-pressure metric is reported for."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from seawall.io.results import read_results
+from seawall.reduce.estimators import estimator_series
+from seawall.reduce.reduction import reduce_run
+from seawall.run.log import parse_thermo
+from seawall.run.pipeline import run_scene
+from seawall.run.rundir import WALL_DUMP, RunDir
+from seawall.run.runtime import repo_root
+from seawall.scene import Scene, derived, load_scene
+
+# (dx [m], t_end [s]) per case and size; "full" gives the documented numbers
+SIZES = {
+    "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8),
+           "flume": (1.0 / 30.0, 15.0), "goda_wall": (0.2, 22.0)},
+    "full": {"hydrostatic": (0.01, 10.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
+             "flume": (0.025, 15.0), "goda_wall": (0.1, 22.0)},
+}
+# averaging window of the hydrostatic case: the last AVERAGE_LAST s
+AVERAGE_LAST = {"ci": 1.0, "full": 2.0}
+OFFSETS_H = (0.0, 1.0, 2.0)  # Shepard probe set-backs in units of h
+# wall treatments compared in the hydrostatic and p1 cases (walls.treatment): the paper's LJ
+# boundary, eq. (5) (metric names unprefixed), and LJ + the Adami, Hu & Adams (2012) wall
+# layers (metric names prefixed "lj+adami: ", run directories and figures suffixed _lj_adami)
+TREATMENTS = ("lj", "lj+adami")
+RAMP_FRACTION = 0.95  # a gauge's window opens when the paddle has reached 95 % of its stroke
+
+
+def tprefix(treatment: str) -> str:
+    """The metric-name prefix of a wall treatment ("" for the paper's LJ walls)."""
+    return "" if treatment == "lj" else f"{treatment}: "
+
+
+def tname(name: str, treatment: str, ext: str = "") -> str:
+    """A run directory's or figure's name for a wall treatment."""
+    return (name if treatment == "lj" else f"{name}_{treatment.replace('+', '_')}") + ext
+
+
+def scene_file(name: str) -> Path:
+    return repo_root() / "inputs" / "scenes" / f"{name}.toml"
+
+
+def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False) -> Scene:
+    """The case's scene at the size's dx and t_end; wide_band: dump fluid out to 4h + dx from
+    the wall, enough for probes set back from the face by up to 2h."""
+    dx, t_end = SIZES[size][case]
+    base = load_scene(scene_file(scene_name))
+    changes = {"resolution.dx": dx, "time.t_end": t_end}
+    if wide_band:
+        changes["output.probe_band"] = 4.0 * base.resolution.h_over_dx * dx + dx
+    return base.replace(changes)
+
+
+def run(scene: Scene, run_dir: Path) -> tuple[Path, float]:
+    """Run the scene in run_dir: (run_dir, wall time [s])."""
+    start = time.perf_counter()
+    run_scene(scene, run_dir)
+    return run_dir, time.perf_counter() - start
+
+
+def front_position(run_dir: Path, scene: Scene) -> tuple[np.ndarray, np.ndarray]:
+    """(t [s], x_front - x0 [m]) from the thermo column c_xfront (foremost fluid particle,
+    plus dx/2: the edge of its volume)."""
+    (thermo,) = parse_thermo((run_dir / "log.lammps").read_text())
+    t = np.asarray(thermo["Time"])
+    x = np.asarray(thermo["c_xfront"]) + 0.5 * scene.resolution.dx - scene.geometry.x0
+    return t, x
+
+
+# --------------------------------------------------------------------------------------------
+# the wall-pressure estimators compared
+# --------------------------------------------------------------------------------------------
+
+def _reduce_variants(run_dir: Path, h: float) -> dict[str, Path]:
+    """results.h5 for eq. (8) on the face and Shepard at the OFFSETS_H set-backs."""
+    out = {}
+    for k in OFFSETS_H:
+        label = f"shepard_{k:g}h"
+        out[label] = reduce_run(run_dir, run_dir / f"results_{label}.h5", probe_offset=k * h)
+    out["alpha"] = out["shepard_0h"]  # same file, the alpha_cut columns
+    return out
+
+
+def _pressure(res, label: str) -> np.ndarray:
+    key = "wall/pressure_alpha" if label == "alpha" else "wall/pressure_shepard"
+    return np.asarray(res[key])
+
+
+def estimates(run_dir: Path, scene: Scene) -> dict[str, tuple]:
+    """label -> (t [s], z [m], p [Pa] shape [time, z]) for every estimator compared: the
+    reducer's (eq. 8 on the face, Shepard at the OFFSETS_H set-backs) and the variants of
+    seawall.reduce.estimators (wider probe kernel, wall-normal line fit and mean)."""
+    d = derived(scene)
+    out = {}
+    for label, path in _reduce_variants(run_dir, d["h"]).items():
+        res = read_results(path)
+        out[label] = (np.asarray(res["wall/time"]), np.asarray(res["wall/z"]),
+                      _pressure(res, label))
+    z = out["alpha"][1]
+    var = estimator_series(RunDir(run_dir).find_dump(WALL_DUMP), x_wall=d["x_wall"], z=z, h=d["h"],
+                           mass=d["mass"], rho0=scene.fluid.rho0, c0=d["c0"],
+                           gamma=scene.fluid.gamma, dt=d["dt"], kernel=scene.resolution.kernel)
+    for label in ("wide", "fit", "mean"):
+        out[label] = (var["time"], z, var[label])
+    return out
+
+
+def estimator_label(label: str) -> str:
+    """An estimator's name in the report."""
+    fixed = {"alpha": "eq. (8) alpha_cut = 2 on the face",
+             "wide": "Shepard with a 2h probe kernel (support 4h) on the face",
+             "fit": "wall-normal line fit over 4h, at the face",
+             "mean": "wall-normal mean over 4h"}
+    return fixed.get(label) or f"Shepard, {label.split('_')[1].replace('h', ' h')} from the face"

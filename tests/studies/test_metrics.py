@@ -1,0 +1,40 @@
+"""The metrics against experiments: each reads zero error on its own reference."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from seawall.studies import metrics as M
+
+
+def test_front_error_of_the_experiment_is_zero():
+    ref = M.data_rows(M.MARTIN_MOYCE)
+    err, Z = M.front_error(ref[:, 0], ref[:, 1])
+    assert err == 0.0 and len(Z) == int((ref[:, 0] <= 3.0).sum())
+    err, Z = M.front_error(ref[:, 0], 1.1 * ref[:, 1], t_max=2.0)
+    assert err == pytest.approx(0.1) and len(Z) == int((ref[:, 0] <= 2.0).sum())
+    m = M.front_metric(ref[:, 0], 1.04 * ref[:, 1])
+    assert (m.value, m.unit, m.passed) == (pytest.approx(4.0), "%", True)
+
+
+def test_p1_errors_of_the_experiment_are_zero():
+    ref, rise, plateau = M.buchner_reference()
+    e = M.p1_errors(ref[:, 0], ref[:, 1])
+    assert (e.rise, e.rise_exp, e.rise_error) == (rise, rise, 0.0)
+    assert e.plateau == pytest.approx(plateau) and e.plateau_error < 1e-12
+    dry = np.where(ref[:, 0] >= 3.0, np.nan, ref[:, 1])  # dry probe = 0 on the plateau
+    assert M.p1_errors(ref[:, 0], dry).plateau == 0.0
+    assert np.isnan(M.first_rise(ref[:, 0], np.zeros(len(ref))))
+
+
+def test_hydrostatic_error():
+    t = np.linspace(0, 2, 21)
+    z = np.linspace(0, 1, 11)
+    p = np.tile(1000.0 * 9.81 * (1 - z), (t.size, 1))
+    p[:, -1] = np.nan  # dry at the surface
+    err, mean = M.hydrostatic_error(t, z, p, depth=1.0, rho_g=9810.0, h=0.1, window=1.0)
+    assert err == pytest.approx(0.0, abs=1e-12) and np.isnan(mean[-1])
+    p[t >= 1.0, 0] += 981.0  # 0.1 rho g H at the bed in the averaged last second
+    err, _ = M.hydrostatic_error(t, z, p, depth=1.0, rho_g=9810.0, h=0.1, window=1.0)
+    assert err == pytest.approx(0.1)
