@@ -20,10 +20,10 @@ import tempfile
 from pathlib import Path
 
 from seawall.run.lammps import run_lammps
+from seawall.run.log import parse_timing
 from seawall.run.pipeline import wave_input
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import geometry, load_scene
-from seawall.studies.perf import parse_timing
 
 ROOT = Path(__file__).resolve().parents[1]
 MODES = {"off": {"guard": 0}, "every 10 steps": {"guard": 1, "guard_every": 10},

@@ -17,11 +17,11 @@ import tempfile
 from pathlib import Path
 
 from seawall.run.lammps import run_lammps
+from seawall.run.log import parse_timing
 from seawall.run.pipeline import wave_input
 from seawall.run.provenance import versions
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import derived, geometry, load_scene
-from seawall.studies.perf import parse_timing
 
 ROOT = Path(__file__).resolve().parents[1]
 

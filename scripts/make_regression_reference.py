@@ -26,9 +26,9 @@ def main() -> None:
     scene = scene.replace({"time.t_end": regression.REGRESSION_T_END})
     out = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for np_ in (1, 2):
-            run = run_scene(scene, Path(tmp) / f"np{np_}", np=np_)
-            out[np_] = regression.summary(reduce_run(run.run_dir))
+        for ranks in (1, 2):
+            run = run_scene(scene, Path(tmp) / f"np{ranks}", np=ranks)
+            out[ranks] = regression.summary(reduce_run(run.run_dir))
     spread = {k: abs(out[2][k] - out[1][k]) / max(abs(out[1][k]), 1e-12) for k in out[1]}
     OUT.write_text(json.dumps({"scene": regression.REGRESSION_SCENE,
                                "t_end": regression.REGRESSION_T_END,
