@@ -45,3 +45,28 @@ def test_noise_excess_removes_the_hydrostatic_part():
     assert hydrostatic_noise(scene) == pytest.approx(scene.fluid.g * d["y_swl"] / d["c0"] ** 2)
     assert E.noise_excess(scene, hydrostatic_noise(scene)) == pytest.approx(0.0, abs=1e-15)
     assert E.noise_excess(scene, hydrostatic_noise(scene) + 0.01) == pytest.approx(0.01 / d["mach"])
+
+
+def test_a_cell_reads_its_run(monkeypatch, tmp_path):
+    """A stable cell takes the guard's summary and the thermo's atoms and kinetic energy; a
+    stopped one the guard's cause and time (the runs replaced by their outcome)."""
+    from seawall.studies.harness import Outcome
+
+    def stable(scene, run_dir):
+        run_dir.mkdir(parents=True)
+        (run_dir / "log.lammps").write_text(
+            "   Step Time Atoms KinEng\n 0 0 100 0\n 10 4 100 8\n 20 8 99 2\n"
+            "Loop time of 1.0 on 1 procs for 20 steps with 99 atoms\n"
+            "sph/guard: 3 checks every 10 steps up to t = 8, step 20: no problem found; "
+            "max |v| = 12.5 at t = 6, rho in [950, 1100], rms(rho/rho0 - 1) peak 0.02 at t = 7\n")
+        return Outcome("ok", 8.0, "", 3.0)
+
+    monkeypatch.setattr(E, "run_case", stable)
+    c = E.run_cell("cfl", 0.1, tmp_path)
+    assert (c.status, c.time, c.max_speed, c.rho_min, c.rho_max) == ("stable", 8.0, 12.5, 950,
+                                                                      1100)
+    assert (c.atoms_kept, c.ke_end_over_max, c.noise_peak, c.wall_time) == (0.99, 0.25, 0.02, 3.0)
+    assert c.noise_excess_mach == pytest.approx(E.noise_excess(E.cell_scene("cfl", 0.1), 0.02))
+    monkeypatch.setattr(E, "run_case", lambda scene, run_dir: Outcome("speed", 0.6, "|v|", 1.0))
+    c = E.run_cell("cfl", 0.5, tmp_path)
+    assert (c.status, c.time, c.detail) == ("speed", 0.6, "|v|") and math.isnan(c.max_speed)

@@ -12,18 +12,18 @@ simulated time. Output: a CSV and a PNG map.
 
 from __future__ import annotations
 
-import csv
-import re
-import time
+import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from seawall.run.guards import GuardError, hydrostatic_noise, parse_guard
-from seawall.run.lammps import LammpsError, parse_thermo
-from seawall.run.pipeline import run_scene
+from seawall.run.guards import hydrostatic_noise
+from seawall.run.log import guard_summary, parse_thermo
+from seawall.run.rundir import LOG
 from seawall.run.runtime import repo_root
 from seawall.scene import Scene, derived, load_scene
+from seawall.studies.harness import run_case
+from seawall.studies.report import write_csv
 
 BASE_DX = 0.2     # m
 T_END = 8.0       # s: the paddle ramp reaches 55 % of its stroke
@@ -38,13 +38,9 @@ SWEEPS = {
 }
 BASELINE = {"amplitude_factor": 1.0, "omega": 10.0, "dx": BASE_DX, "cfl": 0.1, "mach": 0.1}
 
-_SEEN = re.compile(r"sph/guard: .*no problem found; max \|v\| = ([0-9.eE+-]+) at t = "
-                   r"([0-9.eE+-]+), rho in \[([0-9.eE+-]+), ([0-9.eE+-]+)\]"
-                   r"(?:, rms\(rho/rho0 - 1\) peak ([0-9.eE+-]+) at t = ([0-9.eE+-]+))?")
-
-
 @dataclass(frozen=True)
 class Cell:
+    """One cell of the map: a run of the baseline with one parameter changed (a CSV row)."""
     parameter: str
     value: float
     status: str              # "stable" or the guard cause (or "error")
@@ -74,30 +70,24 @@ def cell_scene(parameter: str, value: float, t_end: float = T_END) -> Scene:
 
 
 def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END) -> Cell:
+    """Run one cell in out_dir/<parameter>_<value>: stable, with the guard's summary and the
+    thermo's atoms and kinetic energy, or stopped, with the guard's cause."""
     scene = cell_scene(parameter, value, t_end)
     run_dir = out_dir / f"{parameter}_{value:g}"
-    nan = float("nan")
-    start = time.perf_counter()
-    try:
-        run_scene(scene, run_dir, np=1)
-    except GuardError as err:
-        s = err.stop
-        return Cell(parameter, value, s.cause, s.time, nan, nan, nan, nan, nan, nan, nan,
-                    s.detail, time.perf_counter() - start)
-    except LammpsError as err:
-        stop = parse_guard(err.log_tail)
-        cause = stop.cause if stop else "error"
-        return Cell(parameter, value, cause, stop.time if stop else nan, nan, nan, nan, nan, nan,
-                    nan, nan, str(err).splitlines()[0][:200], time.perf_counter() - start)
-    log = (run_dir / "log.lammps").read_text()
-    seen = _SEEN.search(log)
+    nan = math.nan
+    out = run_case(scene, run_dir)
+    if not out.ok:
+        return Cell(parameter, value, out.status, out.t_reached, nan, nan, nan, nan, nan, nan,
+                    nan, out.detail, out.wall_time)
+    log = (run_dir / LOG).read_text()
+    seen = guard_summary(log)
     thermo = parse_thermo(log)[-1]
-    atoms = thermo["Atoms"]
-    ke = thermo["KinEng"]
-    num = (lambda k: float(seen.group(k)) if seen and seen.group(k) else nan)
-    return Cell(parameter, value, "stable", float(thermo["Time"][-1]), num(1), num(3), num(4),
-                atoms[-1] / atoms[0], ke[-1] / max(ke), num(5),
-                noise_excess(scene, num(5)), "", time.perf_counter() - start)
+    atoms, ke = thermo["Atoms"], thermo["KinEng"]
+    speed, rho_min, rho_max, noise = ((seen.max_speed, seen.rho_min, seen.rho_max,
+                                       seen.noise_peak) if seen else (nan,) * 4)
+    return Cell(parameter, value, "stable", float(thermo["Time"][-1]), speed, rho_min, rho_max,
+                atoms[-1] / atoms[0], ke[-1] / max(ke), noise, noise_excess(scene, noise), "",
+                out.wall_time)
 
 
 def noise_excess(scene: Scene, rms: float) -> float:
@@ -121,12 +111,7 @@ def envelope(out_dir: Path | str = "runs/envelope", *, workers: int = 2,
         if p != "amplitude_factor" and BASELINE[p] in sweeps[p]:
             cells.append(Cell(**{**asdict(base), "parameter": p, "value": BASELINE[p]}))
     cells.sort(key=lambda c: (list(sweeps).index(c.parameter), c.value))
-    csv_path = out_dir / "envelope.csv"
-    with open(csv_path, "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(asdict(cells[0])))
-        writer.writeheader()
-        for c in cells:
-            writer.writerow(asdict(c))
+    csv_path = write_csv(out_dir / "envelope.csv", cells)
     return csv_path, plot_envelope(cells, out_dir / "envelope.png", t_end), cells
 
 
