@@ -163,7 +163,7 @@ def cmd_foam(args) -> int:
 
         foam_env()  # fail early (exit 7) without OpenFOAM
         path = write_report(args.out or "results/foam", size=args.size,
-                            np_=args.np or 2,
+                            ranks=args.np or 2,
                             log=lambda msg: print(f"seawall foam: {msg}", file=sys.stderr))
         print(f"report: {path}")
         return 0
@@ -177,7 +177,7 @@ def cmd_foam(args) -> int:
     run_dir = Path(args.out) if args.out else Path("runs") / "foam" / f"vof_{scene.name}"
     print(f"seawall foam: {scene.name} -> {run_dir} (interFoam, cell {scene.resolution.dx:g} "
           f"m, {args.np or 1} rank(s))", file=sys.stderr)
-    run = run_foam(scene, run_dir, np=args.np or 1)
+    run = run_foam(scene, run_dir, ranks=args.np or 1)
     print(f"interFoam finished in {run.wall_time:.1f} s ({run.mesh.n_cells} cells): {run_dir}",
           file=sys.stderr)
     print(f"wall pressures: {run.results}")

@@ -7,8 +7,6 @@ from __future__ import annotations
 import csv
 import math
 
-import pytest
-
 from seawall.run.log import parse_memory
 from seawall.studies import tradeoff as T
 from seawall.studies.tradeoff import sweep as S
