@@ -52,8 +52,8 @@ def test_goda_implementation_meets_the_published_checks(ci):
 def test_hydrostatic_tank_settles(ci):
     hydro = ci[2]["hydrostatic"]
     assert metric(hydro, "kinetic energy").value < 0.05  # decays by > 20x after the start
-    # the 3 % target is missed at this size: the best estimator (Shepard 2h off the face) is
-    # measured at 33 %, from the bed-wall corner probe; bound it so a regression shows
+    # the 3 % target is missed at this size (the bed-wall corner probe; the measured value is
+    # in results/validation/ci/report.md): bound it so a regression shows
     best = min(m.value for m in hydro.metrics if m.name.startswith("max |p"))
     assert best < 40.0
 
@@ -62,13 +62,14 @@ def test_p1_reported_for_every_estimator(ci):
     p1 = ci[2]["p1"]
     rises = [m for m in p1.metrics if m.name.startswith("first rise")]
     assert len(rises) == 7  # eq. 8, Shepard 0/h/2h, wide kernel, wall-normal fit and mean
-    # missed at this size (the SPH front arrives ~20 % late, see the report): stated bound
+    # missed at this size (the SPH front arrives late, results/validation/ci/report.md): stated
+    # bound
     assert min(m.value for m in rises) < 30.0
 
 
 def test_flume_gauges_see_the_paddle_waves(ci):
     """At the ci size (h/dx = 15, H/dx = 2.3) the waves lose about half their height per
-    wavelength to numerical dissipation (measured: -51, -78, -89 % at 1, 2, 3 L; the 5 %
+    wavelength to numerical dissipation (results/validation/ci/report.md; the 5 %
     target is for the full size): stated bound, every gauge sees whole waves, heights fall
     with distance, and the first gauge keeps more than 30 % of the target height."""
     heights = [m for m in ci[2]["flume"].metrics if m.name.startswith("H at ")]
@@ -81,8 +82,8 @@ def test_flume_gauges_see_the_paddle_waves(ci):
 
 def test_goda_wall_pressure_is_of_goda_size(ci):
     """Non-breaking regular wave (H = 0.3 m, T = 3.4 s) on the slope at dx = 0.2 m (H/dx =
-    1.5): the measured maximum wave pressure at the still-water level is 0.93 x Goda's p1
-    (1.03 unfiltered), the profile within 0.21 p1 RMS; no target, a stated bound."""
+    1.5): the maximum wave pressure at the still-water level is close to Goda's p1
+    (results/validation/ci/report.md); no target, a stated bound."""
     ratio = metric(ci[2]["goda_wall"], "max wave pressure at the still-water level").value
     assert 0.5 < ratio < 1.5
 

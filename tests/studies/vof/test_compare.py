@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from seawall.io.results import write_results
-from seawall.scene import geometry
+from seawall.scene import geometry, load_scene
 from seawall.studies.vof.compare import compare
+from testkit import SCENES
 
 
 def _synthetic(path, s, dp=0.0, deta=0.0, t_end=40.0):
@@ -36,8 +37,8 @@ def _synthetic(path, s, dp=0.0, deta=0.0, t_end=40.0):
     return path
 
 
-def test_compare_measures_known_offsets(tmp_path, scene):
-    s = scene("seawall_regular")
+def test_compare_measures_known_offsets(tmp_path):
+    s = load_scene(SCENES / "seawall_regular.toml")
     (tmp_path / "sph").mkdir()
     (tmp_path / "vof").mkdir()
     sph = _synthetic(tmp_path / "sph/results.h5", s)
@@ -59,8 +60,8 @@ def test_compare_measures_known_offsets(tmp_path, scene):
     assert len(m) == len(c.metrics) and set(c.units().values()) == {"m", "kPa", "kN/m", "s"}
 
 
-def test_compare_keeps_to_the_common_time_span(tmp_path, scene):
-    s = scene("seawall_regular")
+def test_compare_keeps_to_the_common_time_span(tmp_path):
+    s = load_scene(SCENES / "seawall_regular.toml")
     (tmp_path / "sph").mkdir()
     (tmp_path / "vof").mkdir()
     sph = _synthetic(tmp_path / "sph/results.h5", s, t_end=21.0)  # a run stopped at 21 s

@@ -6,11 +6,13 @@ import json
 
 import pytest
 
+from seawall.scene import load_scene
 from seawall.studies.vof import runs
+from testkit import SCENES
 
 
-def test_a_run_is_reused_only_for_its_scene(tmp_path, scene):
-    s = scene("seawall_paper", **{"resolution.dx": 0.1})
+def test_a_run_is_reused_only_for_its_scene(tmp_path):
+    s = load_scene(SCENES / "seawall_paper.toml").replace({"resolution.dx": 0.1})
     old = s.to_dict()
     del old["resolution"]["kernel"]  # a run written before the field existed (default lucy)
     (tmp_path / "run.json").write_text(json.dumps({"scene": old}))

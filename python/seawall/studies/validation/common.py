@@ -66,6 +66,16 @@ def run(scene: Scene, run_dir: Path) -> tuple[Path, float]:
     return run_dir, time.perf_counter() - start
 
 
+def save_figure(fig, path: Path) -> Path:
+    """Lay out, write (110 dpi) and close a pyplot figure; returns path."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def front_position(run_dir: Path, scene: Scene) -> tuple[np.ndarray, np.ndarray]:
     """(t [s], x_front - x0 [m]) from the thermo column c_xfront (foremost fluid particle,
     plus dx/2: the edge of its volume)."""

@@ -13,8 +13,8 @@ from seawall.studies.harness import CaseReport
 from seawall.studies.metrics import (P1Errors, buchner_reference, front_metric, p1_errors,
                                       plot_front)
 from seawall.studies.validation.common import (TREATMENTS, case_scene, estimates,
-                                               estimator_label, front_position, run, tname,
-                                               tprefix)
+                                               estimator_label, front_position, run,
+                                               save_figure, tname, tprefix)
 
 
 def dambreak_front(size: str, out_dir: Path) -> CaseReport:
@@ -33,10 +33,7 @@ def dambreak_front(size: str, out_dir: Path) -> CaseReport:
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
     plot_front(ax, T, Z, f"SPH, a/dx = {a / dx:g}")
-    fig.tight_layout()
-    rep.figures.append(out_dir / "front_martin_moyce.png")
-    fig.savefig(rep.figures[-1], dpi=110)
-    plt.close(fig)
+    rep.figures.append(save_figure(fig, out_dir / "front_martin_moyce.png"))
     return rep
 
 
@@ -107,7 +104,4 @@ def _plot_p1(path: Path, series: dict, treatment: str) -> Path:
     ax.set_title(f"walls {treatment}")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)

@@ -15,7 +15,7 @@ from seawall.reduce.reduction import reduce_run
 from seawall.scene import Scene, derived, geometry, paddle_motion
 from seawall.studies.harness import CaseReport, Metric
 from seawall.studies.validation.common import (RAMP_FRACTION, TREATMENTS, case_scene, run,
-                                               tname, tprefix)
+                                               save_figure, tname, tprefix)
 
 def gauge_windows(scene: Scene) -> list[tuple[float, float]]:
     """(t_from, t_to) [s] of the steady incident waves at each gauge: from the moment the part
@@ -82,10 +82,7 @@ def flume_case(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: s
     axes[0].set_title(f"Wave gauges, walls {treatment}, target H = {p.wave_height:g} m (dotted: +-H/2), "
                       f"T = {p.period:g} s, h = {depth:g} m, dx = {scene.resolution.dx:.3g} m",
                       fontsize=8)
-    fig.tight_layout()
-    rep.figures.append(out_dir / tname("flume_gauges", treatment, ".png"))
-    fig.savefig(rep.figures[-1], dpi=110)
-    plt.close(fig)
+    rep.figures.append(save_figure(fig, out_dir / tname("flume_gauges", treatment, ".png")))
     rep.metrics += flume_decay(scene, measured, depth, L, tp)
     if treatment == TREATMENTS[0]:
         rep.metrics.append(Metric("h / dx", depth / scene.resolution.dx, "-"))

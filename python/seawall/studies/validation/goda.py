@@ -16,7 +16,8 @@ from seawall.reduce.reduction import reduce_run
 from seawall.scene import Scene, derived, geometry, load_scene, paddle_motion
 from seawall.studies.harness import CaseReport, Metric, running_mean
 from seawall.studies.metrics import data_rows
-from seawall.studies.validation.common import RAMP_FRACTION, SIZES, run, scene_file, tname
+from seawall.studies.validation.common import (RAMP_FRACTION, SIZES, run, save_figure,
+                                               scene_file, tname)
 
 GODA_SMOOTH = 0.2  # s: running mean that removes the acoustic noise (2 depth / c0 ~ 0.13 s)
 GODA_WET_THRESHOLD = 0.05  # kernel sum of a wet probe (reducer default 0.2; see goda_wall)
@@ -112,10 +113,7 @@ def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami") -> CaseRepo
                  fontsize=8)
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    rep.figures.append(out_dir / "goda_wall_profile.png")
-    fig.savefig(rep.figures[-1], dpi=110)
-    plt.close(fig)
+    rep.figures.append(save_figure(fig, out_dir / "goda_wall_profile.png"))
     return rep
 
 

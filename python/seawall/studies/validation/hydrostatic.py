@@ -13,7 +13,8 @@ from seawall.scene import Scene, derived, geometry
 from seawall.studies.harness import CaseReport
 from seawall.studies.metrics import hydrostatic_error
 from seawall.studies.validation.common import (AVERAGE_LAST, TREATMENTS, case_scene,
-                                               estimates, estimator_label, run, tname, tprefix)
+                                               estimates, estimator_label, run, save_figure,
+                                               tname, tprefix)
 
 
 def hydrostatic(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS) -> CaseReport:
@@ -107,7 +108,4 @@ def _plot_profiles(path: Path, profiles, rho_g: float, H: float, title: str) -> 
     ax.set_title(title)
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
