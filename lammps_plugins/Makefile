@@ -6,12 +6,14 @@ PYTHON := $(VENV)/bin/python
 SITE := $(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
 LMPINC := $(SITE)/lammps/include/lammps
 CXX := $(VENV)/bin/mpicxx
-CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter
+# -fno-math-errno -fno-trapping-math: sqrt and divisions without errno or trap semantics, so the
+# pair loops can be vectorised; no reassociation (results unchanged to the bit)
+CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math
 CPPFLAGS += -I. -I$(LMPINC) -I$(VENV)/include -DLAMMPS_SMALLBIG
 LDFLAGS += -shared
 
-SOURCES := seawallplugin.cpp fix_wave_paddle.cpp fix_wall_sph_lj.cpp fix_sph_guard.cpp fix_sph_wall_pressure.cpp \
-           pair_sph_taitwater_cubic.cpp group_types.cpp
+SOURCES := seawallplugin.cpp fix_wave_paddle.cpp fix_wall_sph_lj.cpp fix_sph_guard.cpp fix_sph_wall_pressure.cpp fix_sph_integrate.cpp \
+           pair_sph_taitwater_cubic.cpp pair_sph_wcsph.cpp group_types.cpp
 OBJECTS := $(SOURCES:.cpp=.o)
 TARGET := seawallplugin.so
 

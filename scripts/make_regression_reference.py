@@ -27,7 +27,7 @@ def main() -> None:
     out = {}
     with tempfile.TemporaryDirectory() as tmp:
         for ranks in (1, 2):
-            run = run_scene(scene, Path(tmp) / f"np{ranks}", np=ranks)
+            run = run_scene(scene, Path(tmp) / f"np{ranks}", ranks=ranks)
             out[ranks] = regression.summary(reduce_run(run.run_dir))
     spread = {k: abs(out[2][k] - out[1][k]) / max(abs(out[1][k]), 1e-12) for k in out[1]}
     OUT.write_text(json.dumps({"scene": regression.REGRESSION_SCENE,

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seawall.io.dump import LammpsDump
+from seawall.io.dump import DumpCorruptError, LammpsDump
 from seawall.io.paddle import read_paddle
 from seawall.reduce.reduction import reduce_run
 from seawall.reduce.surface import body_top, free_surface, paddle_gap
@@ -357,7 +357,7 @@ def test_kernel_sum_matches_brute_force(tmp_path):
 
 @pytest.mark.parametrize("kw,match", [
     ({"rho0": 0.0}, "rho0"), ({"c0": -1.0}, "c0"), ({"h": float("nan")}, "h must"),
-    ({"mass": 0}, "mass"), ({"dt": -1e-4}, "dt"), ({"kernel": "wendland"}, "kernel"),
+    ({"mass": 0}, "mass"), ({"dt": -1e-4}, "dt"), ({"kernel": "gaussian"}, "kernel"),
     ({"alpha_cut": 0.5}, r"alpha_cut must lie in \[1, 4\]"), ({"alpha_cut": 5}, "alpha_cut"),
     ({"gamma": 0.0}, r"gamma must lie in \[1, 15\]"), ({"g": -9.81}, "g must lie"),
     ({"wet_threshold": 0.0}, r"wet_threshold must lie in \(0, 1\)"),
@@ -530,12 +530,12 @@ def test_reduce_run_in_two_processes_matches_serial(tmp_path):
 
 
 def test_wall_dump_columns_of_wave_in_reduce_like_the_snapshot_columns(tmp_path):
-    """wave.in's near-wall dump (WALL_COLUMNS) and a dump with every column give the same
+    """wave.in's near-wall dump (WALL_COLUMNS, in its output part) and a dump with every column give the same
     pressures: the reader picks the columns by name."""
     import re
 
-    wave_in = (ROOT / "inputs" / "wave.in").read_text()
-    (line,) = re.findall(r"^dump +wall .*$", wave_in, re.M)
+    output_in = (ROOT / "inputs" / "wave" / "output.in").read_text()
+    (line,) = re.findall(r"^dump +wall .*$", output_in, re.M)
     assert tuple(line.split()[6:]) == WALL_COLUMNS
     atoms = lattice(n_columns=4)
     out = {}
@@ -569,5 +569,5 @@ def test_lammps_header_variants(tmp_path):
     f0 = r[0]
     np.testing.assert_allclose(f0["c_rho"], [1001.26607, 1001.2639])
     np.testing.assert_allclose(f0["y"], [1.08512492, 1.09012492])
-    with pytest.raises(ValueError, match="lacks columns"):
+    with pytest.raises(DumpCorruptError, match=r"lacks the columns \[.c_p.\]"):
         LammpsDump(tmp_path / "d.lammpstrj", columns=("x", "c_p"))

@@ -8,13 +8,14 @@ from __future__ import annotations
 
 from seawall.run.rundir import WALL_DUMP_FILES
 from seawall.scene import Scene, derived, paddle_motion
+from seawall.scene.schemes import SCHEMES, pair_style
 
 LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
     "wall_h", "paddle_h", "ytop", "paddle", "A", "lambda", "omega", "tstart", "D", "p1", "p2",
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
     "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "walldump", "gauge_sel",
-    "guard_mach",
+    "guard_mach", "kernel", "diffusion", "delta", "integrator",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -52,13 +53,15 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "fill": g.fill_length if g.fill_length is not None else g.L,
         "adami": 1 if scene.walls.treatment == "lj+adami" else 0,
         "vmax": f.v_max,  # design speed: with c0 the Mach number of the run guard's bounds
-        "pairsph": {"lucy": "sph/taitwater", "cubic": "sph/taitwater/cubic"}[r.kernel],
+        "pairsph": pair_style(SCHEMES[scene.scheme.name].pair, r.kernel),
         "gauge_every": d["gauge_every"],
         "walldump": WALL_DUMP_FILES[scene.output.wall_dump],
         # atom-style condition of the gauge bands, one word (wave.in's gauge dump group)
         "gauge_sel": "||".join(f"abs(x-{x!r})<{d['gauge_halfwidth']!r}"
                                for x in (scene.output.gauges or ())) or "none",
         "guard_mach": scene.guard.speed_over_c0,
+        "kernel": r.kernel, "diffusion": scene.scheme.diffusion, "delta": scene.scheme.delta,
+        "integrator": scene.scheme.integrator,
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: v if isinstance(v, str) else _lmp(v) for k, v in out.items()}

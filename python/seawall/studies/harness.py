@@ -139,7 +139,7 @@ def run_case(scene: Scene, run_dir: Path | str) -> Outcome:
     status, detail, t_reached = "ok", "", float(scene.time.t_end)
     start = time.perf_counter()
     try:
-        run_scene(scene, run_dir)
+        run_scene(scene, run_dir, overwrite=True)  # a study reruns into its own folders
     except GuardError as err:
         status, detail, t_reached = err.stop.cause, err.stop.detail, err.stop.time
     except LammpsError as err:

@@ -146,7 +146,7 @@ class _Finished:
 
 
 def _lammps(script: Path, run_dir: Path, ranks: int, variables: dict) -> LammpsRun:
-    return run_lammps(input=script, cwd=run_dir, np=ranks, variables=variables)
+    return run_lammps(input=script, cwd=run_dir, ranks=ranks, variables=variables)
 
 
 def run_input(scene: Scene, run_dir: Path, *, ranks: int, variables: dict) -> LammpsRun:
