@@ -453,7 +453,7 @@ def test_a_run_just_past_the_stability_limit_is_stopped_for_noise(tmp_path):
 def test_cli_run_reports_the_guard_first(tmp_path, capsys):
     scene_file = tmp_path / "unstable.toml"
     text = (SCENES / "seawall_small.toml").read_text()
-    scene_file.write_text(re.sub(r"(?m)^cfl = 0\.1$", f"cfl = {CFL_PAST_LIMIT}", text))
+    scene_file.write_text(re.sub(r"(?m)^\[time\]$", f"[time]\ncfl = {CFL_PAST_LIMIT}", text))
     assert load_scene(scene_file).time.cfl == CFL_PAST_LIMIT
     assert main(["run", str(scene_file), "--t-end", "1.0", "--np", "1",
                  "--out", str(tmp_path / "run")]) == 3

@@ -74,3 +74,14 @@ def test_wendland_and_diffusion_run_on_a_wcsph_scheme():
     scene = load_scene(SCENES / "tank_hydrostatic.toml").replace(
         {"scheme.name": "pc-ddt", "resolution.kernel": "wendland", "scheme.diffusion": "molteni"})
     assert scene.resolution.kernel == "wendland" and scene.scheme.diffusion == "molteni"
+
+
+def test_a_scene_that_spells_out_its_schemes_values_is_the_same_scene():
+    """A run.json written before the schemes holds every numerical value explicitly: it is
+    the same scene as today's file (its run directory is its own, the VOF study reuses it)."""
+    scene = load_scene(SCENES / "seawall_small.toml")
+    spelled = scene_from_dict({**scene.to_dict(), "fluid": {**scene.to_dict()["fluid"],
+                                                           "alpha": 0.1, "mach": 0.1},
+                               "time": {**scene.to_dict()["time"], "cfl": 0.1}})
+    assert spelled == scene and spelled.defaulted != scene.defaulted
+    assert spelled.replace({"fluid.alpha": 0.05}) != scene

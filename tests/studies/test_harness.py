@@ -40,15 +40,17 @@ def test_run_case_ok_guard_stop_and_error(monkeypatch, tmp_path):
     import seawall.run.pipeline as pipeline
 
     calls = []
-    monkeypatch.setattr(pipeline, "run_scene", lambda scene, run_dir: calls.append(run_dir))
+    monkeypatch.setattr(pipeline, "run_scene",
+                        lambda scene, run_dir, **kw: calls.append((run_dir, kw)))
     ok = H.run_case(_scene(), tmp_path / "a")
     assert (ok.status, ok.t_reached, ok.detail, ok.ok) == ("ok", 0.5, "", True)
-    assert calls == [tmp_path / "a"] and ok.wall_time >= 0
+    # a study reruns into its own folder: a case of another size replaces the old run
+    assert calls == [(tmp_path / "a", {"overwrite": True})] and ok.wall_time >= 0
 
     stop = GuardStop("speed", 0.21, 2100, 7, 1.0, 0.5, "|v| = 5.1 > vmax = 4.5", {"speed": 1},
                      "sph/guard: speed ...")
 
-    def guard(scene, run_dir):
+    def guard(scene, run_dir, **kw):
         raise GuardError("stopped", stop=stop, returncode=1, log_tail="", command=[])
 
     monkeypatch.setattr(pipeline, "run_scene", guard)
@@ -56,7 +58,7 @@ def test_run_case_ok_guard_stop_and_error(monkeypatch, tmp_path):
     assert (out.status, out.t_reached, out.detail, out.ok) == \
         ("speed", 0.21, "|v| = 5.1 > vmax = 4.5", False)
 
-    def fails(scene, run_dir):
+    def fails(scene, run_dir, **kw):
         raise LammpsError("LAMMPS exited with code 1 in x\ncommand: lmp", returncode=1,
                           log_tail="ERROR: Lost atoms", command=["lmp"])
 

@@ -36,6 +36,7 @@ import numpy as np
 from seawall.foam.mesh import (THICKNESS, Mesh, block_mesh_dict, column_centres,
                                first_row_height, foam_header, plan_mesh, wall_face_centres)
 from seawall.model.paddle import paddle_velocity
+from seawall.run.rundir import RESULTS_H5  # noqa: F401 - a VOF case writes the SPH layout
 from seawall.run.runtime import repo_root
 from seawall.scene import Scene, derived, geometry
 
@@ -43,7 +44,7 @@ MAX_CO = 1.0          # Courant limit of the adjustable time step (flow and inte
                       # damBreak tutorial's; a lower one costs the paddle's jets far more steps
 TABLE_POINTS_PER_PERIOD = 200
 FOAM_JSON = "foam.json"
-RESULTS_H5 = "results.h5"
+
 
 
 def paddle_table(scene: Scene, t_end: float | None = None) -> np.ndarray:

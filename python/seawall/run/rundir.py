@@ -255,7 +255,7 @@ class RunDir:
                 f"{self.path} is not empty and is not a seawall run directory (no run.json of "
                 f"a run): nothing was written; give a new or empty --out")
         old = self.read_raw().get("scene")
-        if not _same_scene(old, scene) and not overwrite:
+        if not same_scene(old, scene) and not overwrite:
             what = (f"scene '{old.get('name')}'" if isinstance(old, dict) else "another scene")
             raise InputError(
                 f"{self.path} holds a run of {what}, not of this scene: nothing was written; "
@@ -299,7 +299,7 @@ class RunDir:
             path.unlink(missing_ok=True)
 
 
-def _same_scene(stored, scene: Scene) -> bool:
+def same_scene(stored, scene: Scene) -> bool:
     """Is `stored` (run.json's scene) `scene`?  Read back through the scene loader, so that
     fields added to the Scene since (with their defaults) do not make a run look foreign."""
     try:

@@ -34,6 +34,8 @@ class Scene:
     fixed wall).  The numerical fields the scene leaves out (schemes.SCHEMED) hold its
     scheme's values once it is built; ``defaulted`` names them, and :meth:`to_dict` leaves
     them out, so that another scheme (``replace({"scheme.name": ...})``) supplies its own.
+    Two scenes are equal when they run the same: a value the scheme gives equals the same
+    value given by the scene (``defaulted`` does not compare).
     """
 
     name: str
@@ -48,7 +50,7 @@ class Scene:
     guard: Guard = field(default_factory=Guard)
     scheme: SchemeChoice = field(default_factory=SchemeChoice)
     run: Run = field(default_factory=Run)
-    defaulted: frozenset = field(init=False, repr=False, default=frozenset())
+    defaulted: frozenset = field(init=False, repr=False, compare=False, default=frozenset())
 
     def __post_init__(self):
         problems = _take_scheme(self) or validate(self)

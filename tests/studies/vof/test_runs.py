@@ -14,7 +14,7 @@ from testkit import SCENES
 def test_a_run_is_reused_only_for_its_scene(tmp_path):
     s = load_scene(SCENES / "seawall_paper.toml").replace({"resolution.dx": 0.1})
     old = s.to_dict()
-    del old["resolution"]["kernel"]  # a run written before the field existed (default lucy)
+    old["resolution"]["kernel"] = "lucy"  # a run written before the schemes: numerics explicit
     (tmp_path / "run.json").write_text(json.dumps({"scene": old}))
     assert runs.same_scene(tmp_path, s)
     assert not runs.same_scene(tmp_path, s.replace({"resolution.dx": 0.2}))

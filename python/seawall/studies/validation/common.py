@@ -62,7 +62,7 @@ def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False) -
 def run(scene: Scene, run_dir: Path) -> tuple[Path, float]:
     """Run the scene in run_dir: (run_dir, wall time [s])."""
     start = time.perf_counter()
-    run_scene(scene, run_dir)
+    run_scene(scene, run_dir, overwrite=True)  # the case reruns into its own folder
     return run_dir, time.perf_counter() - start
 
 

@@ -9,6 +9,7 @@ from pathlib import Path
 from seawall.foam import reader
 from seawall.foam.case import FOAM_JSON, RESULTS_H5
 from seawall.run.log import parse_timing
+from seawall.run import rundir
 from seawall.run.rundir import LOG, RUN_JSON
 from seawall.scene import Scene
 
@@ -16,19 +17,15 @@ DEMO_DIR = Path("runs/demo")
 
 
 def same_scene(path: Path, scene: Scene) -> bool:
-    """Does the run directory's foam.json / run.json hold this scene?  The stored scene is
-    re-read through scene_from_dict, so fields added to the Scene since (with defaults) do
-    not make an old run look different."""
-    from seawall.scene import SceneError, scene_from_dict
-
+    """Does the run directory's foam.json / run.json hold this scene (seawall.run.rundir.
+    same_scene: read back through the scene loader)?"""
     for name in (FOAM_JSON, RUN_JSON):
         meta = path / name
         if meta.is_file():
             try:
-                stored = scene_from_dict(json.loads(meta.read_text())["scene"])
-            except (ValueError, KeyError, SceneError):
+                return rundir.same_scene(json.loads(meta.read_text())["scene"], scene)
+            except (ValueError, KeyError):
                 return False
-            return stored.to_dict() == scene.to_dict()
     return False
 
 
@@ -58,7 +55,7 @@ def sph_run(scene: Scene, run_dir: Path, *, ranks: int, log=print) -> Path:
             return cand / "results.h5"
     log(f"LAMMPS: {scene.name} (dx {scene.resolution.dx:g} m) -> {run_dir} on {ranks} rank(s)")
     run_scene(scene.replace({"run.ranks": ranks}) if scene.run.ranks != ranks else scene,
-              run_dir)
+              run_dir, overwrite=True)
     return reduce_run(run_dir)
 
 
