@@ -5,7 +5,8 @@ from __future__ import annotations
 import subprocess
 from pathlib import Path
 
-from seawall.run.lammps import parse_thermo, run_lammps
+from seawall.run.lammps import run_lammps
+from seawall.run.log import parse_thermo
 from seawall.run.runtime import executable, lammps_env, plugin_path
 from testkit import ROOT
 

@@ -10,7 +10,8 @@ import pytest
 
 from seawall.io.results import read_results
 from seawall.reduce.reduction import reduce_run
-from seawall.run.lammps import parse_thermo, run_lammps
+from seawall.run.lammps import run_lammps
+from seawall.run.log import parse_thermo
 from seawall.run.pipeline import run_scene, wave_input
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import SceneError, derived, geometry, load_scene

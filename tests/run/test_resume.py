@@ -20,7 +20,8 @@ from seawall.io.dump import LammpsDump
 from seawall.io.paddle import read_paddle
 from seawall.io.results import read_results
 from seawall.reduce.reduction import reduce_run
-from seawall.run.lammps import lammps_command, parse_thermo
+from seawall.run.lammps import lammps_command
+from seawall.run.log import parse_thermo
 from seawall.run.pipeline import copy_inputs, run_scene, wave_input, write_run_json
 from seawall.run.resume import (ResumeError, newest_restart, prepare_resume, probe_restart,
                                 trim_dump, trim_paddle)

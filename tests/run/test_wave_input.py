@@ -15,7 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seawall.run.lammps import parse_thermo, run_lammps
+from seawall.run.lammps import run_lammps
+from seawall.run.log import parse_thermo
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import derived, geometry, load_scene
 from testkit import ROOT, SCENES

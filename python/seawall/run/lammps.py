@@ -132,24 +132,3 @@ def run_lammps(*, input: Path | str, cwd: Path | str, ranks: int = 1,
                           returncode=returncode, log_tail=log_tail, command=cmd)
     return LammpsRun(command=cmd, cwd=cwd, log=cwd / log, wall_time=elapsed)
 
-
-def parse_thermo(text: str) -> list[dict[str, list[float]]]:
-    """Thermo blocks of a LAMMPS log: one {column: values} dict per `run` (header `Step ...`)."""
-    blocks: list[dict[str, list[float]]] = []
-    columns: list[str] | None = None
-    for line in text.splitlines():
-        words = line.split()
-        if words[:1] == ["Step"]:
-            columns = words
-            blocks.append({c: [] for c in columns})
-        elif columns is not None:
-            if line.startswith("Loop time") or line.startswith("ERROR") or len(words) != len(columns):
-                columns = None if not line.startswith("WARNING") else columns
-                continue
-            try:
-                values = [float(w) for w in words]
-            except ValueError:
-                continue
-            for c, v in zip(columns, values):
-                blocks[-1][c].append(v)
-    return blocks

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from seawall.errors import CannotResume, MissingFile
 from seawall.io.dump import LammpsDump
-from seawall.run.lammps import parse_thermo
+from seawall.run.log import parse_thermo
 from seawall.run.provenance import versions
 from seawall.run.rundir import (LOGS, PADDLE_DAT, RESTART_FILES, RUN_JSON, TEXT_DUMPS, RunDir,
                                 RunMeta)

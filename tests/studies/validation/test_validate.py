@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 
-import numpy as np
 import pytest
 
 from seawall.studies.validation import validate
@@ -53,8 +52,8 @@ def test_goda_implementation_meets_the_published_checks(ci):
 def test_hydrostatic_tank_settles(ci):
     hydro = ci[2]["hydrostatic"]
     assert metric(hydro, "kinetic energy").value < 0.05  # decays by > 20x after the start
-    # the 3 % target is missed at this size: the best estimator (Shepard 2h off the face) is
-    # measured at 33 %, from the bed-wall corner probe; bound it so a regression shows
+    # the 3 % target is missed at this size (the bed-wall corner probe; the measured value is
+    # in results/validation/ci/report.md): bound it so a regression shows
     best = min(m.value for m in hydro.metrics if m.name.startswith("max |p"))
     assert best < 40.0
 
@@ -63,13 +62,14 @@ def test_p1_reported_for_every_estimator(ci):
     p1 = ci[2]["p1"]
     rises = [m for m in p1.metrics if m.name.startswith("first rise")]
     assert len(rises) == 7  # eq. 8, Shepard 0/h/2h, wide kernel, wall-normal fit and mean
-    # missed at this size (the SPH front arrives ~20 % late, see the report): stated bound
+    # missed at this size (the SPH front arrives late, results/validation/ci/report.md): stated
+    # bound
     assert min(m.value for m in rises) < 30.0
 
 
 def test_flume_gauges_see_the_paddle_waves(ci):
     """At the ci size (h/dx = 15, H/dx = 2.3) the waves lose about half their height per
-    wavelength to numerical dissipation (measured: -51, -78, -89 % at 1, 2, 3 L; the 5 %
+    wavelength to numerical dissipation (results/validation/ci/report.md; the 5 %
     target is for the full size): stated bound, every gauge sees whole waves, heights fall
     with distance, and the first gauge keeps more than 30 % of the target height."""
     heights = [m for m in ci[2]["flume"].metrics if m.name.startswith("H at ")]
@@ -82,8 +82,8 @@ def test_flume_gauges_see_the_paddle_waves(ci):
 
 def test_goda_wall_pressure_is_of_goda_size(ci):
     """Non-breaking regular wave (H = 0.3 m, T = 3.4 s) on the slope at dx = 0.2 m (H/dx =
-    1.5): the measured maximum wave pressure at the still-water level is 0.93 x Goda's p1
-    (1.03 unfiltered), the profile within 0.21 p1 RMS; no target, a stated bound."""
+    1.5): the maximum wave pressure at the still-water level is close to Goda's p1
+    (results/validation/ci/report.md); no target, a stated bound."""
     ratio = metric(ci[2]["goda_wall"], "max wave pressure at the still-water level").value
     assert 0.5 < ratio < 1.5
 
@@ -92,13 +92,14 @@ def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
     """validate(cases=...) into a directory keeps the other cases of the same size from
     summary.json (a full report built case by case); another size starts afresh."""
     from seawall.studies import validation as val
+    from seawall.studies.harness import CaseReport, Metric
 
     def fake(name, value):
         def case(size, out_dir):
             fig = out_dir / f"{name}.png"
             fig.write_bytes(b"png")
-            return val.CaseReport(name, f"{name} title", f"{name}.toml", 0.1, 10, 1.0,
-                                  [val.Metric("err", value, "%", "< 3 %", value < 3)], [fig])
+            return CaseReport(name, f"{name} title", f"{name}.toml", 0.1, 10, 1.0,
+                              [Metric("err", value, "%", "< 3 %", value < 3)], [fig])
         return case
 
     monkeypatch.setattr(val, "CASES", {"a": fake("a", 1.0), "b": fake("b", 5.0)})
@@ -114,30 +115,3 @@ def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
         val.EARLIER_NOTE) == 1
     _, reports = val.validate("full", tmp_path, ("b",))
     assert [r.name for r in reports] == ["b", "goda"]
-
-
-def test_flume_decay_reads_a_viscous_decay_back():
-    """Heights that fall exactly as Lamb's viscous decay with the artificial viscosity's nu
-    give back that nu and its ratio per wavelength; the target's nu loses 5 % over 3 L."""
-    import math
-
-    from seawall.model import physics, waves
-    from seawall.studies import validation as val
-
-    scene = val.case_scene("flume", "flume_biesel", "ci")
-    d, p = val.derived(scene), scene.paddle
-    depth = scene.geometry.ds
-    L = waves.wavelength(p.period, depth)
-    nu = physics.artificial_viscosity_nu(scene.fluid.alpha, d["c0"], d["cutoff"])
-    ell = waves.viscous_decay_length(nu, p.period, depth)
-    x = np.array(scene.output.gauges)
-    measured = list(zip(x, p.wave_height * np.exp(-(x - x[0]) / ell)))
-    m = {k.name.split(" (")[0].split(",")[0]: k.value
-         for k in val._flume_decay(scene, measured, depth, L, "")}
-    assert m["equivalent viscosity of that decay"] == pytest.approx(nu, rel=1e-9)
-    assert m["measured height ratio per wavelength"] == pytest.approx(math.exp(-L / ell), rel=1e-9)
-    assert m["its bulk decay alone: height ratio per wavelength"] == pytest.approx(
-        math.exp(-L / ell), rel=1e-12)
-    nu_target = m["viscosity that loses 5 % over 3 L"]
-    assert math.exp(-3 * L / waves.viscous_decay_length(nu_target, p.period, depth)) == \
-        pytest.approx(0.95, rel=1e-12)

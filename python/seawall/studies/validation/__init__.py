@@ -1,0 +1,111 @@
+"""Validation against experiments and theory: `seawall validate [--size ci|full]`.
+
+Cases (each a scene file that models only what it needs):
+  hydrostatic   tank at rest, wall pressure vs rho0 g (H - z), kinetic energy decay
+  front         dam break, surge front x/a vs T = t sqrt(2g/a) against Martin & Moyce (1952)
+  p1            dam break (Zhou 1999 / Buchner 2002), wall pressure P1 against Buchner
+  flume         piston wavemaker: wave height at 1, 2, 3 wavelengths vs the Biesel target
+  goda_wall     non-breaking regular wave on the 1:20 slope: wall pressure vs Goda (2000)
+  goda          our Goda (2000) implementation against published check values
+
+Every wall-pressure metric is reported for several estimators: the paper's eq. (8) with
+alpha_cut at the wall face, and the Shepard estimator on the face and set back from it by h
+and 2h (the near-wall particle layer carries an alternating pressure, so a probe on the face
+reads it; set back, the kernel averages several layers). The report is Markdown with PNGs, the
+reduced HDF5 of every run sits in its run directory.
+
+One module a case family (hydrostatic, dambreak, flume, goda), what they share in common;
+the metrics against experiments are seawall.studies.metrics'. A new case is a function
+(size, out_dir) -> CaseReport in one of them, or a new module, registered in CASES.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+from seawall.studies.harness import CaseReport, Metric
+from seawall.studies.report import Markdown, case_section
+from seawall.studies.validation.common import SIZES, case_scene, scene_file
+from seawall.studies.validation.dambreak import dambreak_front, dambreak_p1
+from seawall.studies.validation.flume import flume
+from seawall.studies.validation.goda import goda_reference, goda_wall
+from seawall.studies.validation.hydrostatic import hydrostatic
+
+__all__ = ["CASES", "EARLIER_NOTE", "SIZES", "CaseReport", "Metric", "case_scene", "scene_file",
+           "validate", "write_report"]
+
+CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1,
+         "flume": flume, "goda_wall": goda_wall}
+
+
+def write_report(reports: list[CaseReport], path: Path, size: str) -> Path:
+    """The validation report: a section a case (seawall.studies.report.case_section)."""
+    doc = Markdown(f"# Validation report (size `{size}`)", "",
+                   "Regenerate: `seawall validate --size " + size + "`.", "")
+    for rep in reports:
+        case_section(doc, rep)
+    return doc.write(path)
+
+
+EARLIER_NOTE = "(from an earlier `seawall validate` call into this directory)"
+
+
+def _summary(rep: CaseReport) -> dict:
+    return {"title": rep.title, "scene": rep.scene, "dx": rep.dx, "particles": rep.particles,
+            "wall_time_s": rep.wall_time, "metrics": [m.__dict__ for m in rep.metrics],
+            "notes": rep.notes, "figures": [Path(f).name for f in rep.figures]}
+
+
+def _from_summary(name: str, entry: dict, out_dir: Path) -> CaseReport | None:
+    """A CaseReport of an earlier call's summary.json entry (None if that entry predates
+    the title/scene/figures fields or a figure is gone)."""
+    if not {"title", "scene", "figures"} <= set(entry):
+        return None
+    figures = [out_dir / f for f in entry["figures"]]
+    if not all(f.is_file() for f in figures):
+        return None
+    return CaseReport(name, entry["title"], entry["scene"], entry["dx"], entry["particles"],
+                      entry["wall_time_s"], [Metric(**m) for m in entry["metrics"]], figures,
+                      notes=list(entry["notes"]))
+
+
+def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
+             cases: tuple[str, ...] = tuple(CASES)) -> tuple[Path, list[CaseReport]]:
+    """Run the cases at `size`, write report.md + PNGs + summary.json into out_dir.
+
+    Cases not run by this call but in out_dir's summary.json from an earlier call at the same
+    size stay in the report (marked as such): a full-size report can be built case by case."""
+    if size not in SIZES:
+        raise ValueError(f"size = {size!r} must be one of {sorted(SIZES)}")
+    unknown = [c for c in cases if c not in CASES]
+    if unknown:
+        raise ValueError(f"unknown validation case(s) {unknown}; known: {sorted(CASES)}")
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    earlier = {}
+    summary_path = out_dir / "summary.json"
+    if summary_path.is_file():
+        old = json.loads(summary_path.read_text())
+        if old.get("_size") == size:
+            earlier = {k: v for k, v in old.items() if k in CASES}
+    reports = {}
+    for name in CASES:
+        if name in cases:
+            start = time.perf_counter()
+            rep = CASES[name](size, out_dir)
+            rep.wall_time = time.perf_counter() - start
+        elif name in earlier:
+            rep = _from_summary(name, earlier[name], out_dir)
+            if rep is None:
+                continue
+            if EARLIER_NOTE not in rep.notes:
+                rep.notes.append(EARLIER_NOTE)
+        else:
+            continue
+        reports[name] = rep
+    reports = list(reports.values()) + [goda_reference()]
+    summary = {"_size": size, **{r.name: _summary(r) for r in reports}}
+    summary_path.write_text(json.dumps(summary, indent=2) + "\n")
+    return write_report(reports, out_dir / "report.md", size), reports
