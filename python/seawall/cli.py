@@ -124,12 +124,10 @@ def cmd_vars(args) -> int:
 
 
 def cmd_validate(args) -> int:
-    from seawall.studies.validation import validate
+    from seawall.studies.validation import CASES, validate
 
-    if args.case:
-        report, reports = validate(args.size, args.out, tuple(args.case))
-    else:
-        report, reports = validate(args.size, args.out)
+    cases = tuple(args.case) if args.case else tuple(CASES)
+    report, reports = validate(args.size, args.out, cases, scheme=args.scheme)
     for rep in reports:
         for m in rep.metrics:
             flag = "" if m.passed is None else ("  ok" if m.passed else "  MISSED")
@@ -283,6 +281,8 @@ def build_parser() -> argparse.ArgumentParser:
     val.add_argument("--size", choices=("ci", "full"), default="ci",
                      help="ci: coarse, minutes; full: the documented numbers")
     val.add_argument("--out", default="runs/validation", help="output directory")
+    val.add_argument("--scheme", choices=tuple(SCHEMES),
+                     help="run every case with this numerical scheme (default: each scene's)")
     val.add_argument("--case", action="append",
                      choices=("hydrostatic", "front", "p1", "flume", "goda_wall"),
                      help="run only this case (repeatable)")

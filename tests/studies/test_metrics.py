@@ -28,6 +28,30 @@ def test_p1_errors_of_the_experiment_are_zero():
     assert np.isnan(M.first_rise(ref[:, 0], np.zeros(len(ref))))
 
 
+def test_p1_scatter_is_the_noise_about_the_running_mean():
+    """A smooth plateau has no scatter; noise of rms a on it reads back as about a (the 0.2
+    t sqrt(g/H) running mean takes out what varies slower than that)."""
+    ts = np.arange(0.0, 8.0, 0.005)
+    smooth = 0.5 + 0.05 * np.sin(0.8 * ts)
+    assert M.p1_errors(ts, smooth).scatter < 1e-3
+    noise = 0.1 * np.sign(np.sin(2 * np.pi * ts / 0.02))  # a 50-per-unit ringing, rms 0.1
+    assert M.p1_errors(ts, smooth + noise).scatter == pytest.approx(0.1, rel=0.05)
+    # dry samples count as 0: a probe that keeps falling dry on the plateau is noisy
+    dry = np.where(np.arange(ts.size) % 7 == 0, np.nan, smooth)
+    assert M.p1_errors(ts, dry).scatter > 0.1
+
+
+def test_hydrostatic_drift_is_the_change_of_the_mean_profile():
+    t = np.linspace(0, 40, 401)
+    z = np.linspace(0, 1, 11)
+    rho_g = 1000.0 * 9.81
+    p = np.tile(rho_g * (1 - z), (t.size, 1)) * (1 + 0.02 * (t[:, None] > 30))
+    drift = M.hydrostatic_drift(t, z, p, depth=1.0, rho_g=rho_g, h=0.05, window=2.0, since=10.0)
+    assert drift == pytest.approx(0.02)  # the deepest probe gains 2 % of rho g H
+    err, _ = M.hydrostatic_error(t, z, p, depth=1.0, rho_g=rho_g, h=0.05, window=2.0, until=10)
+    assert err == pytest.approx(0.0, abs=1e-12)
+
+
 def test_hydrostatic_error():
     t = np.linspace(0, 2, 21)
     z = np.linspace(0, 1, 11)

@@ -4,7 +4,8 @@ measures them (validation, the trade study, the VOF referee).
 - the dam-break surge front against Martin & Moyce (1952): :func:`front_error`,
   :func:`front_metric`, :func:`plot_front`;
 - the dam-break wall pressure P1 against Buchner (2002): :func:`p1_errors`;
-- the still tank's wall pressure against rho0 g (H - z): :func:`hydrostatic_error`.
+- the still tank's wall pressure against rho0 g (H - z), and its drift:
+  :func:`hydrostatic_error`, :func:`hydrostatic_drift`.
 
 The reference data are CSV files of python/seawall/data (:func:`data_rows`).
 """
@@ -18,13 +19,19 @@ from importlib import resources
 
 import numpy as np
 
-from seawall.studies.harness import Metric
+from seawall.studies.harness import Metric, running_mean
 
 MARTIN_MOYCE = "ocellaris_martin_moyce_table2_surge_front.csv"
 BUCHNER_P1 = "trixi_buchner2002_P1_pressure.csv"
 FRONT_T_MAX = 3.0          # the front is compared over T = t sqrt(2g/a) <= 3
-P1_RISE_LEVEL = 0.1        # p / (rho g H) that marks the first rise
-P1_PLATEAU = (3.0, 5.0)    # the plateau window in t sqrt(g/H)
+# P1 (Buchner 2002) as Marrone et al. (2011, delta-SPH at H/dx 40 and 80: plateau +1 %,
+# scatter ~0.035, rise 1-2 % late) report it: the rise where p first passes 0.3 rho g H, the
+# plateau over 3.5 <= t sqrt(g/H) <= 5.3, the scatter about a 0.2 t sqrt(g/H) running mean
+P1_RISE_LEVEL = 0.3        # p / (rho g H) that marks the first rise
+P1_PLATEAU = (3.5, 5.3)    # the plateau window in t sqrt(g/H)
+P1_SCATTER_WINDOW = 0.2    # running-mean window of the scatter, in t sqrt(g/H)
+P1_TARGETS = {"rise": 0.03, "plateau": 0.10, "scatter": 0.1}
+"""Rise and plateau: relative errors; scatter: rms in rho g H."""
 
 
 def data_rows(name: str) -> np.ndarray:
@@ -104,14 +111,18 @@ class P1Errors:
     Attributes
     ----------
     rise, rise_exp : float
-        First rise above p / (rho g H) = 0.1, measured and in the experiment [t sqrt(g/H)].
+        First rise above p / (rho g H) = P1_RISE_LEVEL, measured and in the experiment
+        [t sqrt(g/H)].
     rise_error : float
         |rise - rise_exp| / rise_exp [-].
     plateau, plateau_exp : float
-        Mean p / (rho g H) over the plateau 3 <= t sqrt(g/H) <= 5 (dry samples as 0),
-        measured and in the experiment [-].
+        Mean p / (rho g H) over the plateau P1_PLATEAU (dry samples as 0), measured and in
+        the experiment [-].
     plateau_error : float
         |plateau - plateau_exp| / plateau_exp [-].
+    scatter : float
+        rms over the plateau of p minus its running mean over P1_SCATTER_WINDOW, in
+        rho g H [-]: the acoustic noise on the plateau.
     """
     rise: float
     rise_exp: float
@@ -119,6 +130,7 @@ class P1Errors:
     plateau: float
     plateau_exp: float
     plateau_error: float
+    scatter: float
 
 
 def buchner_reference() -> tuple[np.ndarray, float, float]:
@@ -133,10 +145,13 @@ def p1_errors(ts: np.ndarray, p: np.ndarray) -> P1Errors:
     ts = t sqrt(g/H) [-] (NaN = a dry probe) against Buchner (2002)."""
     _, rise_exp, plateau_exp = buchner_reference()
     rise = first_rise(ts, p)
+    wet = np.where(np.isfinite(p), p, 0.0)  # dry = 0
     sel = (ts >= P1_PLATEAU[0]) & (ts <= P1_PLATEAU[1])
-    mean = float(np.mean(np.where(np.isfinite(p[sel]), p[sel], 0.0)))  # dry = 0
+    mean = float(np.mean(wet[sel]))
+    smooth = running_mean(ts, wet, P1_SCATTER_WINDOW)
+    scatter = float(np.sqrt(np.mean((wet[sel] - smooth[sel]) ** 2)))
     return P1Errors(rise, rise_exp, abs(rise - rise_exp) / rise_exp, mean, plateau_exp,
-                    abs(mean - plateau_exp) / plateau_exp)
+                    abs(mean - plateau_exp) / plateau_exp, scatter)
 
 
 # --------------------------------------------------------------------------------------------
@@ -144,7 +159,8 @@ def p1_errors(ts: np.ndarray, p: np.ndarray) -> P1Errors:
 # --------------------------------------------------------------------------------------------
 
 def hydrostatic_error(t: np.ndarray, z: np.ndarray, p: np.ndarray, *, depth: float,
-                      rho_g: float, h: float, window: float) -> tuple[float, np.ndarray]:
+                      rho_g: float, h: float, window: float,
+                      until: float | None = None) -> tuple[float, np.ndarray]:
     """The wall-pressure profile's largest deviation from rho g (H - z).
 
     Parameters
@@ -163,7 +179,9 @@ def hydrostatic_error(t: np.ndarray, z: np.ndarray, p: np.ndarray, *, depth: flo
         Smoothing length [m]: the probes in the top 2h (the free surface's kernel deficit)
         are left out.
     window : float
-        The profile is the mean over the last `window` seconds [s].
+        The profile is the mean over the `window` seconds [s] up to `until`.
+    until : float or None
+        End of the averaging window [s]; None: the end of the record.
 
     Returns
     -------
@@ -172,7 +190,20 @@ def hydrostatic_error(t: np.ndarray, z: np.ndarray, p: np.ndarray, *, depth: flo
         profile [Pa].
     """
     keep = z <= depth - 2.0 * h
+    end = t[-1] if until is None else until
     with warnings.catch_warnings():  # probes above the water are NaN (dry) in every frame
         warnings.simplefilter("ignore", RuntimeWarning)
-        mean = np.nanmean(p[t >= t[-1] - window], axis=0)
+        mean = np.nanmean(p[(t >= end - window) & (t <= end)], axis=0)
     return float(np.nanmax(np.abs(mean - rho_g * (depth - z))[keep] / (rho_g * depth))), mean
+
+
+def hydrostatic_drift(t: np.ndarray, z: np.ndarray, p: np.ndarray, *, depth: float,
+                      rho_g: float, h: float, window: float, since: float) -> float:
+    """How far the tank at rest drifts: the largest change of the mean wall pressure [Pa]
+    between the `window` s up to `since` and the last `window` s of the record, over the
+    probes below the top 2h, in rho g H [-]."""
+    _, before = hydrostatic_error(t, z, p, depth=depth, rho_g=rho_g, h=h, window=window,
+                                  until=since)
+    _, after = hydrostatic_error(t, z, p, depth=depth, rho_g=rho_g, h=h, window=window)
+    keep = z <= depth - 2.0 * h
+    return float(np.nanmax(np.abs(after - before)[keep]) / (rho_g * depth))

@@ -29,7 +29,7 @@ def test_report_and_summary_are_written(ci):
                   "Seawall vs Goda"):
         assert title in text
     summary = json.loads((out / "summary.json").read_text())
-    assert summary.pop("_size") == "ci"
+    assert summary.pop("_size") == "ci" and summary.pop("_scheme") is None
     assert set(summary) == {"hydrostatic", "front", "p1", "flume", "goda_wall", "goda"}
     for rep in reports.values():
         for fig in rep.figures:
@@ -65,6 +65,8 @@ def test_p1_reported_for_every_estimator(ci):
     # missed at this size (the SPH front arrives late, results/validation/ci/report.md): stated
     # bound
     assert min(m.value for m in rises) < 30.0
+    scatter = [m for m in p1.metrics if m.name.startswith("plateau scatter")]
+    assert len(scatter) == 7 and all(0.0 < m.value < 1.0 and m.unit == "rho g H" for m in scatter)
 
 
 def test_flume_gauges_see_the_paddle_waves(ci):
@@ -95,7 +97,7 @@ def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
     from seawall.studies.harness import CaseReport, Metric
 
     def fake(name, value):
-        def case(size, out_dir):
+        def case(size, out_dir, scheme=None):
             fig = out_dir / f"{name}.png"
             fig.write_bytes(b"png")
             return CaseReport(name, f"{name} title", f"{name}.toml", 0.1, 10, 1.0,

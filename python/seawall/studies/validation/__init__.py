@@ -40,10 +40,13 @@ CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1,
          "flume": flume, "goda_wall": goda_wall}
 
 
-def write_report(reports: list[CaseReport], path: Path, size: str) -> Path:
+def write_report(reports: list[CaseReport], path: Path, size: str,
+                 scheme: str | None = None) -> Path:
     """The validation report: a section a case (seawall.studies.report.case_section)."""
-    doc = Markdown(f"# Validation report (size `{size}`)", "",
-                   "Regenerate: `seawall validate --size " + size + "`.", "")
+    option = f" --scheme {scheme}" if scheme else ""
+    title = f"size `{size}`" + (f", scheme `{scheme}`" if scheme else "")
+    doc = Markdown(f"# Validation report ({title})", "",
+                   f"Regenerate: `seawall validate --size {size}{option}`.", "")
     for rep in reports:
         case_section(doc, rep)
     return doc.write(path)
@@ -72,11 +75,14 @@ def _from_summary(name: str, entry: dict, out_dir: Path) -> CaseReport | None:
 
 
 def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
-             cases: tuple[str, ...] = tuple(CASES)) -> tuple[Path, list[CaseReport]]:
-    """Run the cases at `size`, write report.md + PNGs + summary.json into out_dir.
+             cases: tuple[str, ...] = tuple(CASES), *,
+             scheme: str | None = None) -> tuple[Path, list[CaseReport]]:
+    """Run the cases at `size` with `scheme` (None: each scene's own), write report.md + PNGs +
+    summary.json into out_dir.
 
     Cases not run by this call but in out_dir's summary.json from an earlier call at the same
-    size stay in the report (marked as such): a full-size report can be built case by case."""
+    size and scheme stay in the report (marked as such): a full-size report can be built case
+    by case."""
     if size not in SIZES:
         raise ValueError(f"size = {size!r} must be one of {sorted(SIZES)}")
     unknown = [c for c in cases if c not in CASES]
@@ -88,13 +94,13 @@ def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
     summary_path = out_dir / "summary.json"
     if summary_path.is_file():
         old = json.loads(summary_path.read_text())
-        if old.get("_size") == size:
+        if old.get("_size") == size and old.get("_scheme") == scheme:
             earlier = {k: v for k, v in old.items() if k in CASES}
     reports = {}
     for name in CASES:
         if name in cases:
             start = time.perf_counter()
-            rep = CASES[name](size, out_dir)
+            rep = CASES[name](size, out_dir, scheme=scheme)
             rep.wall_time = time.perf_counter() - start
         elif name in earlier:
             rep = _from_summary(name, earlier[name], out_dir)
@@ -106,6 +112,6 @@ def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
             continue
         reports[name] = rep
     reports = list(reports.values()) + [goda_reference()]
-    summary = {"_size": size, **{r.name: _summary(r) for r in reports}}
+    summary = {"_size": size, "_scheme": scheme, **{r.name: _summary(r) for r in reports}}
     summary_path.write_text(json.dumps(summary, indent=2) + "\n")
-    return write_report(reports, out_dir / "report.md", size), reports
+    return write_report(reports, out_dir / "report.md", size, scheme), reports

@@ -21,7 +21,7 @@ from seawall.scene import Scene, derived, load_scene
 SIZES = {
     "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8),
            "flume": (1.0 / 30.0, 15.0), "goda_wall": (0.2, 22.0)},
-    "full": {"hydrostatic": (0.01, 10.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
+    "full": {"hydrostatic": (0.01, 40.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
              "flume": (0.025, 15.0), "goda_wall": (0.1, 22.0)},
 }
 # averaging window of the hydrostatic case: the last AVERAGE_LAST s
@@ -48,11 +48,15 @@ def scene_file(name: str) -> Path:
     return repo_root() / "inputs" / "scenes" / f"{name}.toml"
 
 
-def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False) -> Scene:
-    """The case's scene at the size's dx and t_end; wide_band: dump fluid out to 4h + dx from
-    the wall, enough for probes set back from the face by up to 2h."""
+def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False,
+               scheme: str | None = None) -> Scene:
+    """The case's scene at the size's dx and t_end, with `scheme` (None: the scene's own);
+    wide_band: dump fluid out to 4h + dx from the wall, enough for probes set back from the
+    face by up to 2h."""
     dx, t_end = SIZES[size][case]
     base = load_scene(scene_file(scene_name))
+    if scheme is not None:
+        base = base.replace({"scheme.name": scheme})
     changes = {"resolution.dx": dx, "time.t_end": t_end}
     if wide_band:
         changes["output.probe_band"] = 4.0 * base.resolution.h_over_dx * dx + dx

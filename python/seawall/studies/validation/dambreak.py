@@ -10,15 +10,16 @@ import numpy as np
 
 from seawall.scene import Scene, geometry
 from seawall.studies.harness import CaseReport
-from seawall.studies.metrics import (P1Errors, buchner_reference, front_metric, p1_errors,
+from seawall.studies.metrics import (P1_PLATEAU, P1_RISE_LEVEL, P1_SCATTER_WINDOW, P1_TARGETS,
+                                      P1Errors, buchner_reference, front_metric, p1_errors,
                                       plot_front)
 from seawall.studies.validation.common import (TREATMENTS, case_scene, estimates,
                                                estimator_label, front_position, run,
                                                save_figure, tname, tprefix)
 
 
-def dambreak_front(size: str, out_dir: Path) -> CaseReport:
-    scene = case_scene("front", "dambreak_martin_moyce", size)
+def dambreak_front(size: str, out_dir: Path, scheme: str | None = None) -> CaseReport:
+    scene = case_scene("front", "dambreak_martin_moyce", size, scheme=scheme)
     dx = scene.resolution.dx
     run_dir, wall = run(scene, out_dir / "front")
     a, g = scene.geometry.fill_length, scene.fluid.g
@@ -37,11 +38,12 @@ def dambreak_front(size: str, out_dir: Path) -> CaseReport:
     return rep
 
 
-def dambreak_p1(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS) -> CaseReport:
+def dambreak_p1(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS,
+                scheme: str | None = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("p1", "dambreak_buchner", size, wide_band=True).replace(
-            {"walls.treatment": treatment})
+        scene = case_scene("p1", "dambreak_buchner", size, wide_band=True,
+                           scheme=scheme).replace({"walls.treatment": treatment})
         rep = _p1_one(rep, scene, out_dir, treatment)
     return rep
 
@@ -52,17 +54,23 @@ def p1_metrics(rep: CaseReport, ts: np.ndarray, p: np.ndarray, what: str,
     [-] to `rep`, named for the estimator `what` (e.g. "p on the wall face") after `prefix`;
     returns the errors."""
     e = p1_errors(ts, p)
-    rep.add(f"{prefix}first rise time error, {what}", 100 * e.rise_error, "%", "within 5 %",
-            e.rise_error <= 0.05)
+    rise, plateau, scatter = (P1_TARGETS[k] for k in ("rise", "plateau", "scatter"))
+    rep.add(f"{prefix}first rise time error, {what}", 100 * e.rise_error, "%",
+            f"within {100 * rise:g} %", e.rise_error <= rise)
     rep.add(f"{prefix}plateau mean error (p/rho g H = {e.plateau:.3f}), {what}",
-            100 * e.plateau_error, "%", "within 15 %", e.plateau_error <= 0.15)
+            100 * e.plateau_error, "%", f"within {100 * plateau:g} %", e.plateau_error <= plateau)
+    rep.add(f"{prefix}plateau scatter, {what}", e.scatter, "rho g H", f"<= {scatter:g}",
+            e.scatter <= scatter)
     return e
 
 
 def p1_experiment_note() -> str:
     _, rise_exp, plateau_exp = buchner_reference()
-    return (f"experiment: first rise above p/(rho g H) = 0.1 at t sqrt(g/H) = {rise_exp:.3f}; "
-            f"plateau mean (3 <= t sqrt(g/H) <= 5) = {plateau_exp:.3f}")
+    lo, hi = P1_PLATEAU
+    return (f"experiment: first rise above p/(rho g H) = {P1_RISE_LEVEL:g} at t sqrt(g/H) = "
+            f"{rise_exp:.3f}; plateau mean ({lo:g} <= t sqrt(g/H) <= {hi:g}) = {plateau_exp:.3f};"
+            f" the scatter is the rms of p minus its {P1_SCATTER_WINDOW:g} t sqrt(g/H) running "
+            f"mean over the plateau")
 
 
 def _p1_one(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str) -> CaseReport:

@@ -30,10 +30,12 @@ def gauge_windows(scene: Scene) -> list[tuple[float, float]]:
             for x in scene.output.gauges]
 
 
-def flume(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS) -> CaseReport:
+def flume(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS,
+          scheme: str | None = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("flume", "flume_biesel", size).replace({"walls.treatment": treatment})
+        scene = case_scene("flume", "flume_biesel", size, scheme=scheme).replace(
+            {"walls.treatment": treatment})
         rep = flume_case(rep, scene, out_dir, treatment)
     return rep
 

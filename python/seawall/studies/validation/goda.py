@@ -53,11 +53,13 @@ def _at_still_water(z: np.ndarray, p: np.ndarray) -> np.ndarray:
     return lo + (hi - lo) * (0.0 - z[k - 1]) / (z[k] - z[k - 1])
 
 
-def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami") -> CaseReport:
+def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami",
+              scheme: str | None = None) -> CaseReport:
     dx, t_end = SIZES[size]["goda_wall"]
-    scene = load_scene(scene_file("seawall_regular")).replace(
-        {"resolution.dx": dx, "time.t_end": t_end, "walls.treatment": treatment,
-         "output.snapshot_interval": 0.0, "output.restart_interval": 0.0})
+    base = load_scene(scene_file("seawall_regular"))
+    scene = base.replace({**({"scheme.name": scheme} if scheme else {}), "resolution.dx": dx,
+                          "time.t_end": t_end, "walls.treatment": treatment,
+                          "output.snapshot_interval": 0.0, "output.restart_interval": 0.0})
     d = derived(scene)
     run_dir, wall = run(scene, out_dir / tname("goda_wall", treatment))
     # the default wet threshold (0.2) drops the probes within ~dx of the surface: at these dx

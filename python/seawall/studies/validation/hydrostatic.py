@@ -1,5 +1,7 @@
 """Validation case `hydrostatic`: the tank at rest, wall pressure against rho0 g (H - z) for
-every estimator, the kinetic energy's decay, and the near-wall particle layering."""
+every estimator at SETTLED s (within 2 %) and its drift from then to the end of the run
+(within 1 % of rho g H: density diffusion without a hydrostatic correction drifts), the
+kinetic energy's decay, and the near-wall particle layering."""
 
 from __future__ import annotations
 
@@ -11,17 +13,23 @@ import numpy as np
 from seawall.run.log import parse_thermo
 from seawall.scene import Scene, derived, geometry
 from seawall.studies.harness import CaseReport
-from seawall.studies.metrics import hydrostatic_error
+from seawall.studies.metrics import hydrostatic_drift, hydrostatic_error
 from seawall.studies.validation.common import (AVERAGE_LAST, TREATMENTS, case_scene,
                                                estimates, estimator_label, run, save_figure,
                                                tname, tprefix)
 
 
-def hydrostatic(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS) -> CaseReport:
+SETTLED = 10.0      # s: the wall pressure is compared to rho g (H - z) from here
+PRESSURE_TARGET = 0.02
+DRIFT_TARGET = 0.01
+
+
+def hydrostatic(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS,
+                scheme: str | None = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("hydrostatic", "tank_hydrostatic", size, wide_band=True).replace(
-            {"walls.treatment": treatment})
+        scene = case_scene("hydrostatic", "tank_hydrostatic", size, wide_band=True,
+                           scheme=scheme).replace({"walls.treatment": treatment})
         rep = _hydrostatic_one(rep, scene, size, out_dir, treatment)
     return rep
 
@@ -41,13 +49,22 @@ def _hydrostatic_one(rep: CaseReport | None, scene: Scene, size: str, out_dir: P
     H = scene.geometry.ds
     rho_g = scene.fluid.rho0 * scene.fluid.g
     window = AVERAGE_LAST[size]
+    settled = min(SETTLED, t_end)  # a ci-size run is shorter: its end, and no drift
     profiles = {}
     for label, (t, z, pressure) in estimates(run_dir, scene).items():
         z = z - d["y_wall_toe"]
-        err, mean = hydrostatic_error(t, z, pressure, depth=H, rho_g=rho_g, h=h, window=window)
+        err, mean = hydrostatic_error(t, z, pressure, depth=H, rho_g=rho_g, h=h, window=window,
+                                      until=settled)
         profiles[label] = (z, mean)
-        rep.add(f"{tp}max |p - rho g (H - z)| / rho g H, {estimator_label(label)}", 100 * err,
-                "%", "< 3 %", err < 0.03)
+        rep.add(f"{tp}max |p - rho g (H - z)| / rho g H at {settled:g} s, "
+                f"{estimator_label(label)}", 100 * err, "%",
+                f"within {100 * PRESSURE_TARGET:g} %", err <= PRESSURE_TARGET)
+        if t_end >= settled + window:
+            drift = hydrostatic_drift(t, z, pressure, depth=H, rho_g=rho_g, h=h, window=window,
+                                      since=settled)
+            rep.add(f"{tp}drift of the wall pressure from {settled:g} to {t_end:g} s, max over "
+                    f"the probes / rho g H, {estimator_label(label)}", 100 * drift, "%",
+                    f"within {100 * DRIFT_TARGET:g} %", drift <= DRIFT_TARGET)
     (thermo,) = parse_thermo((run_dir / "log.lammps").read_text())
     tt, ke = np.asarray(thermo["Time"]), np.asarray(thermo["KinEng"])
     first = ke[(tt > 0) & (tt <= 0.2 * t_end)].mean()
@@ -64,7 +81,7 @@ def _hydrostatic_one(rep: CaseReport | None, scene: Scene, size: str, out_dir: P
                 "above the bed to 2h below the surface)", r, "-")
     rep.figures.append(_plot_profiles(out_dir / tname("hydrostatic_profile", treatment, ".png"),
                                       profiles, rho_g, H, f"Hydrostatic tank, walls {treatment}, "
-                                      f"mean of the last {window:g} s"))
+                                      f"mean of the {window:g} s to {settled:g} s"))
     return rep
 
 
