@@ -27,7 +27,7 @@ import h5py
 import numpy as np
 
 FORMAT = "seawall-results"
-FORMAT_VERSION = 3  # 2: /paddle_gap; 3: /surface/eta_body
+FORMAT_VERSION = 4  # 2: /paddle_gap; 3: /surface/eta_body; 4: /wall/wall_kernel_sum
 
 # path -> (units, description, ndim); "1" = dimensionless / count / flag.
 LAYOUT = {
@@ -35,13 +35,17 @@ LAYOUT = {
     "wall/time": ("s", "frame time = step * dt of the near-wall dump frames", 1),
     "wall/step": ("1", "LAMMPS time step of each frame", 1),
     "wall/n_particles": ("1", "fluid particles in the near-wall dump frame", 1),
-    "wall/pressure_shepard": ("Pa", "Shepard estimate sum p V W / sum V W at (x_wall, z); "
-                              "NaN where not valid; shape [time, z]", 2),
+    "wall/pressure_shepard": ("Pa", "Shepard estimate sum p V W / sum V W at (x_wall, z), "
+                              "over the fluid and the wall particles; NaN where not valid; "
+                              "shape [time, z]", 2),
     "wall/pressure_alpha": ("Pa", "eq. (8) estimate alpha_cut sum p V W at (x_wall, z); NaN "
                             "where not valid; shape [time, z]", 2),
-    "wall/valid": ("1", "probe wet: kernel_sum >= wet_threshold and >= 1 neighbour; "
-                   "[time, z]", 2),
-    "wall/kernel_sum": ("1", "sum V W (Shepard denominator) at the probe; [time, z]", 2),
+    "wall/valid": ("1", "probe wet: kernel_sum >= wet_threshold (1 - wall_kernel_sum) and "
+                   ">= 1 fluid neighbour; [time, z]", 2),
+    "wall/kernel_sum": ("1", "sum V W over the fluid at the probe; [time, z]", 2),
+    "wall/wall_kernel_sum": ("1", "sum V W over the wall particles that carry the fluid's "
+                             "pressure (Adami layers; 0 with LJ walls); the Shepard "
+                             "denominator is kernel_sum + wall_kernel_sum; [time, z]", 2),
     "wall/n_neighbours": ("1", "fluid particles within the kernel support 2h; [time, z]", 2),
     "wall/force_shepard": ("N/m", "horizontal force per metre of wall, trapezoid integral of "
                            "pressure_shepard over z (dry probes = 0)", 1),

@@ -16,6 +16,7 @@ from seawall.reduce.gauges import gauge_elevation
 from seawall.reduce.surface import free_surface, paddle_gap
 from seawall.reduce.wall_pressure import WallPressure
 from seawall.run.rundir import GAUGE_DUMP, SNAP_DUMP, WALL_DUMP, RunDir
+from seawall.scene.geometry import WALL_LAYER
 
 
 def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshold=0.2,
@@ -66,7 +67,8 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
                           rho0=d["rho0"], c0=d["c0"], gamma=d["gamma"], h=d["h"],
                           mass=d["mass"], dt=d["dt"], g=d["g"], kernel=kernel,
                           alpha_cut=alpha_cut, wet_threshold=wet_threshold, y_swl=d["y_swl"],
-                          y_wall_toe=d["y_wall_toe"])
+                          y_wall_toe=d["y_wall_toe"],
+                          wall_type=WALL_LAYER if meta.walls == "lj+adami" else None)
         if n_workers > 1 and wp._trajectory.n_frames >= n_workers:
             wp.run(backend="multiprocessing", n_workers=int(n_workers))
         else:

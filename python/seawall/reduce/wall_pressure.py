@@ -107,6 +107,13 @@ class WallPressure(AnalysisBase):
     y_wall_toe : moment arm origin [m] (default: the lowest probe).
     fluid_type : LAMMPS atom type of the fluid (1); other types in the dump are ignored.
         None reads no type column (trust the dump to hold fluid only; ~10% faster).
+    wall_type : LAMMPS atom type of wall particles that carry the fluid's pressure (the Adami
+        layers of walls.treatment lj+adami, type 4), or None (LJ walls: no such particles).
+        Their pressure joins the Shepard sum, which then interpolates the pressure on the
+        face from both sides; a probe is wet where the fluid fills at least wet_threshold of
+        the part of its support the wall does not (kernel_sum >= wet_threshold
+        (1 - wall_kernel_sum)), so a probe at the bed-wall corner, whose support the bed
+        and the wall fill by three quarters, is wet under water.
     flush_atoms : near-wall particles gathered before one vectorised evaluation (memory).
     """
 
@@ -121,7 +128,8 @@ class WallPressure(AnalysisBase):
     def _get_aggregator(self):
         stack = {name: ResultsGroup.ndarray_hstack for name in ("step", "n_particles")}
         stack.update({name: ResultsGroup.ndarray_vstack
-                      for name in ("kernel_sum", "n_neighbours", "sum_pvw")})
+                      for name in ("kernel_sum", "n_neighbours", "sum_pvw",
+                                   "wall_kernel_sum", "wall_sum_pvw")})
         return ResultsGroup(lookup=stack)
 
     def _compute(self, indexed_frames, verbose=None, *, progressbar_kwargs=None):
@@ -131,8 +139,8 @@ class WallPressure(AnalysisBase):
 
     def __init__(self, dump, x_wall, probe_y, *, rho0, c0, h, mass, dt, gamma=7.0,
                  kernel="lucy", alpha_cut=2.0, g=STANDARD_GRAVITY, wet_threshold=0.2,
-                 y_swl=None, y_wall_toe=None, fluid_type=FLUID, flush_atoms=200_000,
-                 verbose=False):
+                 y_swl=None, y_wall_toe=None, fluid_type=FLUID, wall_type=None,
+                 flush_atoms=200_000, verbose=False):
         self.flush_atoms = int(flush_atoms)
         self.x_wall = finite("x_wall", x_wall, "m")
         probe_y = np.asarray(probe_y, dtype=float)
@@ -181,6 +189,11 @@ class WallPressure(AnalysisBase):
             raise ValueError(f"fluid_type must be a positive LAMMPS atom type or None, "
                              f"got {fluid_type!r}")
         self.fluid_type = fluid_type
+        if wall_type is not None and (fluid_type is None or wall_type == fluid_type or not
+                                      isinstance(wall_type, (int, np.integer)) or wall_type < 1):
+            raise ValueError(f"wall_type must be a LAMMPS atom type other than fluid_type "
+                             f"(and needs fluid_type), or None; got {wall_type!r}")
+        self.wall_type = wall_type
 
         self._universe = None
         columns = ("x", "y", "c_rho") if fluid_type is None else ("type", "x", "y", "c_rho")
@@ -232,6 +245,8 @@ class WallPressure(AnalysisBase):
         r.kernel_sum = np.zeros((nf, nz))
         r.n_neighbours = np.zeros((nf, nz), dtype=np.int64)
         r.sum_pvw = np.zeros((nf, nz))  # sum p V W [Pa], consumed by _conclude
+        r.wall_kernel_sum = np.zeros((nf, nz))  # the same over the wall particles
+        r.wall_sum_pvw = np.zeros((nf, nz))
         self._pending, self._pending_atoms = [], 0
 
     def _single_frame(self):
@@ -253,23 +268,34 @@ class WallPressure(AnalysisBase):
         if not self._pending:
             return
         pending, self._pending, self._pending_atoms = self._pending, [], 0
-        nz, R = self.probe_y.size, self.support
         slots = np.array([f[0] for f in pending])
         sizes = np.array([f[3].size for f in pending])
         slot = np.repeat(np.arange(len(pending)), sizes)
         x = np.concatenate([f[3] for f in pending])
         y = np.concatenate([f[4] for f in pending])
         rho = np.concatenate([f[5] for f in pending])
-        if self.fluid_type is not None:
-            fluid = np.concatenate([f[2] for f in pending]) == self.fluid_type
-            slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
-        self.results.n_particles[slots] = np.bincount(slot, minlength=len(pending))
         bad = ~(rho > 0)
         if bad.any():
             first = pending[slot[np.argmax(bad)]]
             raise DumpCorruptError(getattr(self._trajectory, "filename", "dump"), first[1],
                                    "non-positive or NaN density in c_rho",
                                    step=int(self.results.step[first[0]]))
+        if self.fluid_type is not None:
+            kind = np.concatenate([f[2] for f in pending])
+            if self.wall_type is not None:
+                wall = kind == self.wall_type
+                self._sums(pending, slots, slot[wall], x[wall], y[wall], rho[wall],
+                           self.results.wall_kernel_sum, self.results.wall_sum_pvw)
+            fluid = kind == self.fluid_type
+            slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
+        self.results.n_particles[slots] = np.bincount(slot, minlength=len(pending))
+        self._sums(pending, slots, slot, x, y, rho, self.results.kernel_sum,
+                   self.results.sum_pvw, self.results.n_neighbours)
+
+    def _sums(self, pending, slots, slot, x, y, rho, kernel_sum, sum_pvw, n_neighbours=None):
+        """sum V W and sum p V W (and the neighbour count) of these particles at every probe,
+        into the rows `slots` of the result arrays."""
+        nz, R = self.probe_y.size, self.support
         near = np.abs(x - self.x_wall) < R
         slot, x, y, rho = slot[near], x[near], y[near], rho[near]
         # Each particle reaches the probes within the chord |y_j - y_k| < c_k of the support
@@ -293,26 +319,26 @@ class WallPressure(AnalysisBase):
         p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
         row = slot[k] * nz + j  # (frame slot, probe) of each pair
         n = len(pending) * nz
-        self.results.kernel_sum[slots] = np.bincount(
-            row, weights=volume[k] * w, minlength=n).reshape(-1, nz)
-        self.results.n_neighbours[slots] = np.bincount(
-            row[r < R], minlength=n).reshape(-1, nz)
-        self.results.sum_pvw[slots] = np.bincount(
-            row, weights=p_volume[k] * w, minlength=n).reshape(-1, nz)
+        kernel_sum[slots] = np.bincount(row, weights=volume[k] * w, minlength=n).reshape(-1, nz)
+        if n_neighbours is not None:
+            n_neighbours[slots] = np.bincount(row[r < R], minlength=n).reshape(-1, nz)
+        sum_pvw[slots] = np.bincount(row, weights=p_volume[k] * w, minlength=n).reshape(-1, nz)
 
     # -- conclusion ----------------------------------------------------------------------
     def _conclude(self):
         if getattr(self, "_pending", None):
             self._flush()
         r = self.results
-        sum_pvw = r.pop("sum_pvw")
+        sum_pvw, wall_pvw = r.pop("sum_pvw"), r.pop("wall_sum_pvw")
         y = self.probe_y
         r.z = y.copy()
         r.time = r.step * self.dt
-        ks = r.kernel_sum
-        r.valid = (ks >= self.wet_threshold) & (r.n_neighbours > 0)
+        ks, wks = r.kernel_sum, r.wall_kernel_sum
+        r.valid = (ks >= self.wet_threshold * (1.0 - wks)) & (r.n_neighbours > 0)
+        total = ks + wks
         with np.errstate(invalid="ignore", divide="ignore"):
-            shep = np.where(r.valid, sum_pvw / np.where(ks > 0, ks, 1.0), np.nan)
+            shep = np.where(r.valid, (sum_pvw + wall_pvw) / np.where(total > 0, total, 1.0),
+                            np.nan)
         alpha = np.where(r.valid, self.alpha_cut * sum_pvw, np.nan)
         r.pressure_shepard = shep
         r.pressure_alpha = alpha
@@ -339,7 +365,7 @@ class WallPressure(AnalysisBase):
             "kernel": self.kernel, "alpha_cut": self.alpha_cut, "g": self.g,
             "wet_threshold": self.wet_threshold, "y_swl": self.y_swl,
             "y_wall_toe": self.y_wall_toe,
-            "fluid_type": self.fluid_type, "dx": self.dx,
+            "fluid_type": self.fluid_type, "wall_type": self.wall_type, "dx": self.dx,
             "still_water_kernel_sum": self.still_water_kernel_sum,
         }
         r.warnings = list(getattr(self._trajectory, "warnings", []))

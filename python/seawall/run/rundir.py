@@ -99,6 +99,12 @@ class RunMeta:
         return int(self.scene.get("run", {}).get("ranks", 1))
 
     @property
+    def walls(self) -> str:
+        """The run's wall treatment: "lj" or "lj+adami" (walls.treatment; its scheme's)."""
+        scheme = self.derived.get("scheme") or {}
+        return str(scheme.get("walls") or self.scene.get("walls", {}).get("treatment") or "lj")
+
+    @property
     def gauges(self) -> tuple[float, ...]:
         """x of the wave gauges [m] (empty without gauges)."""
         return tuple(float(x) for x in (self.scene.get("output", {}).get("gauges") or ()))

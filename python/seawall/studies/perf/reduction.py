@@ -34,15 +34,21 @@ def baseline_reducer(revision: str = REDUCER_BASELINE):
     module.__package__ = "seawall"
     exec(compile(path.read_text(), str(path), "exec"), module.__dict__)  # noqa: S102
     # its reduce_run writes with today's seawall.io.results: the /surface fields added since
-    # (eta_body, format 3) it does not compute are written as NaN
-    old_surface = module.free_surface
+    # (eta_body, format 3) it does not compute are written as NaN, the wall particles' kernel
+    # sum (format 4) as 0 (it sums the fluid only, as today's does with LJ walls)
+    old_surface, old_conclude = module.free_surface, module.WallPressure._conclude
 
     def free_surface(*args, **kwargs):
         out = old_surface(*args, **kwargs)
         out.setdefault("eta_body", np.full_like(out["eta"], np.nan))
         return out
 
+    def conclude(self):
+        old_conclude(self)
+        self.results.wall_kernel_sum = np.zeros_like(self.results.kernel_sum)
+
     module.free_surface = free_surface
+    module.WallPressure._conclude = conclude
     sys.modules[name] = module
     return module
 
