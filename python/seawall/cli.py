@@ -162,6 +162,12 @@ def cmd_bench(args) -> int:
                                   ("warm", args.warm), ("paper_run", args.paper_run))
                 if v is not None})
         print(f"report: {Path(args.results or args.out or 'runs/perf') / 'perf.md'}")
+    elif args.what == "schemes":
+        from seawall.studies.schemes import compare
+
+        path = compare(args.dx or 0.1, out_dir=args.out or "runs/schemes",
+                       results=args.results or "results/scheme", ranks=args.np or 2)
+        print(f"report: {path}")
     elif args.what == "tradeoff":
         from seawall.studies.tradeoff import tradeoff
 
@@ -289,8 +295,12 @@ def build_parser() -> argparse.ArgumentParser:
     val.set_defaults(func=cmd_validate)
 
     bench = sub.add_parser("bench", help="benchmarks: envelope (stability map), perf (speed), "
-                           "tradeoff (speed vs accuracy, presets)")
-    bench.add_argument("what", choices=("envelope", "perf", "tradeoff"))
+                           "schemes (the paper scene per scheme), tradeoff (speed vs "
+                           "accuracy, presets)")
+    bench.add_argument("what", choices=("envelope", "perf", "schemes", "tradeoff"))
+    bench.add_argument("--dx", type=float, help="schemes: particle spacing of the paper scene "
+                       "[m] (default 0.1)")
+    bench.add_argument("--np", type=int, help="schemes: MPI ranks (default 2)")
     bench.add_argument("--out", help="output directory (default runs/<what>)")
     bench.add_argument("--workers", type=int, default=2, help="runs at once (1 rank each)")
     bench.add_argument("--results", help="perf: where perf.md/perf.json go (default --out)")

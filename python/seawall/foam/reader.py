@@ -168,6 +168,7 @@ def _wall(case: Path, scene: Scene) -> dict:
     steps = np.arange(1, n + 1, dtype=np.int64)
     return {"z": z, "time": t, "step": steps, "n_particles": np.zeros(n, np.int64),
             "pressure_shepard": pw, "pressure_alpha": pw, "valid": valid, "kernel_sum": a,
+            "wall_kernel_sum": np.zeros_like(a),
             "n_neighbours": valid.astype(np.int64), "force_shepard": force,
             "force_alpha": force, "moment_shepard": moment, "moment_alpha": moment,
             "peak_pressure": peak, "peak_time": when, "peak_pressure_alpha": peak,
@@ -219,7 +220,7 @@ def reduce_case(case: Path, scene: Scene, output: Path | None = None) -> Path:
     meta = json.loads((case / FOAM_JSON).read_text()) if (case / FOAM_JSON).is_file() else {}
     attrs = {"solver": "interFoam", "estimator": "p on the seawall patch (patchProbes); "
              "pressure_shepard = pressure_alpha = p where alpha.water >= 0.5; kernel_sum = "
-             "alpha.water at the face; n_neighbours = 1 where wet", "x_wall": d["x_wall"],
+             "alpha.water at the face, wall_kernel_sum = 0; n_neighbours = 1 where wet", "x_wall": d["x_wall"],
              "rho0": scene.fluid.rho0, "g": scene.fluid.g, "y_swl": d["y_swl"],
              "y_wall_toe": d["y_wall_toe"], "dx": float(meta.get("mesh", {}).get(
                  "cell", scene.resolution.dx)), "alpha_cut": 1.0, "wet_threshold": 0.5,

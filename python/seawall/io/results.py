@@ -287,7 +287,7 @@ def check_layout(path) -> list[str]:
         if not problems:
             nt, nz = f["wall/time"].shape[0], f["wall/z"].shape[0]
             for name in ("pressure_shepard", "pressure_alpha", "valid", "kernel_sum",
-                         "n_neighbours"):
+                         "wall_kernel_sum", "n_neighbours"):
                 if f[f"wall/{name}"].shape != (nt, nz):
                     problems.append(f"/wall/{name} shape {f[f'wall/{name}'].shape}, "
                                     f"expected {(nt, nz)}")

@@ -24,7 +24,8 @@ def _synthetic(path, s, dp=0.0, deta=0.0, t_end=40.0):
     nz = z.size
     wall = {"z": z, "time": t, "step": np.arange(t.size), "n_particles": np.zeros(t.size, int),
             "pressure_shepard": p, "pressure_alpha": p, "valid": valid,
-            "kernel_sum": valid * 1.0, "n_neighbours": valid.astype(int), "force_shepard": f,
+            "kernel_sum": valid * 1.0, "wall_kernel_sum": np.zeros(valid.shape),
+            "n_neighbours": valid.astype(int), "force_shepard": f,
             "force_alpha": f, "moment_shepard": f, "moment_alpha": f,
             "peak_pressure": hyd, "peak_time": np.zeros(nz), "peak_pressure_alpha": hyd,
             "peak_time_alpha": np.zeros(nz), "hydrostatic": hyd}
