@@ -19,6 +19,7 @@ from testkit import SCENES
 
 # max |p - rho g (H - z)| / rho g H of the tank test below at dx = 0.05 m: measured 0.055
 TOL = 0.07
+TOL_CORNER = 0.035  # the corner probe with LAMMPS' fix sph (measured 0.029; pc-ddt: 0.012)
 TOL_TOP = 0.012  # the same against rho g (H + dx/2 - z): measured 0.0069
 
 
@@ -114,15 +115,19 @@ def test_tank_with_wall_layers_has_hydrostatic_wall_pressure(tank_at_rest):
     z = np.asarray(res["wall/z"]) - d["y_wall_toe"]
     H, rho_g = scene.geometry.ds, scene.fluid.rho0 * scene.fluid.g
     p = np.asarray(res["wall/pressure_shepard"])[t >= t[-1] - 1.0]
-    # below the top 2h; the corner probe (z = 0.025 m) has a kernel sum below the reducer's wet
-    # threshold at this coarse dx and is NaN in every frame: the others must be wet throughout
-    keep = (z <= H - 2.0 * d["h"]) & np.all(np.isfinite(p), axis=0)
+    # below the top 2h every probe is wet throughout, the corner probe (z = 0.025 m, a quarter
+    # of its support fluid) too: the wall layers carry the pressure there
+    below = z <= H - 2.0 * d["h"]
+    assert np.all(np.isfinite(p[:, below]))
+    corner, dx = np.argmin(z), scene.resolution.dx
+    err_corner = abs(p[:, corner].mean() - rho_g * (H + 0.5 * dx - z[corner])) / (rho_g * H)
+    assert err_corner < TOL_CORNER, err_corner
+    keep = below & (np.arange(z.size) != corner)
     assert keep.sum() >= 6
     mean = p[:, keep].mean(axis=0)
     err = np.abs(mean - rho_g * (H - z[keep])) / (rho_g * H)
     assert np.max(err) < TOL, np.max(err)
     # most of it is the water above y_swl: the top particle row at y_swl stands for water up to
     # y_swl + dx/2, dx / 2H = 5 % here; against that level the error is TOL_TOP
-    dx = scene.resolution.dx
     err_top = np.abs(mean - rho_g * (H + 0.5 * dx - z[keep])) / (rho_g * H)
     assert np.max(err_top) < TOL_TOP, np.max(err_top)
