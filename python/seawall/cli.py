@@ -236,7 +236,22 @@ def cmd_plot(args) -> int:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="seawall", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
+    for add in (_add_run, _add_scene_tools, _add_validate, _add_bench, _add_foam,
+                _add_results_tools):
+        add(sub)
+    return parser
 
+
+def _scene_options(p):
+    """The scene, ranks, scheme and size options of prepare and vars."""
+    p.add_argument("scene", help="scene file (TOML)")
+    p.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
+    p.add_argument("--scheme", choices=tuple(SCHEMES), help="numerical scheme")
+    p.add_argument("--dx", type=float, help="particle spacing [m]")
+    p.add_argument("--t-end", type=float, help="simulated time [s]")
+
+
+def _add_run(sub):
     run = sub.add_parser("run", help="run a scene (TOML) with inputs/wave.in under mpirun")
     run.add_argument("scene", nargs="?",
                      help="scene file, e.g. inputs/scenes/seawall_paper.toml (not with --resume)")
@@ -265,24 +280,21 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--plot", action="store_true", help="reduce and plot after the run")
     run.set_defaults(func=cmd_run)
 
-    def scene_options(p):
-        p.add_argument("scene", help="scene file (TOML)")
-        p.add_argument("--np", type=int, help="MPI ranks (default: the scene's run.ranks)")
-        p.add_argument("--scheme", choices=tuple(SCHEMES), help="numerical scheme")
-        p.add_argument("--dx", type=float, help="particle spacing [m]")
-        p.add_argument("--t-end", type=float, help="simulated time [s]")
 
+def _add_scene_tools(sub):
     prep = sub.add_parser("prepare", help="write run.json for a run started by other means (srun)")
-    scene_options(prep)
+    _scene_options(prep)
     prep.add_argument("--out", help="run directory (default runs/<scene name>)")
     prep.add_argument("--overwrite", action="store_true",
                       help="--out may hold a run of another scene: clear that run's files")
     prep.set_defaults(func=cmd_prepare)
 
     var = sub.add_parser("vars", help="print the scene as `-var NAME VALUE` for lmp -in inputs/wave.in")
-    scene_options(var)
+    _scene_options(var)
     var.set_defaults(func=cmd_vars)
 
+
+def _add_validate(sub):
     val = sub.add_parser("validate", help="run the validation cases and write a report")
     val.add_argument("--size", choices=("ci", "full"), default="ci",
                      help="ci: coarse, minutes; full: the documented numbers")
@@ -294,6 +306,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="run only this case (repeatable)")
     val.set_defaults(func=cmd_validate)
 
+
+def _add_bench(sub):
     bench = sub.add_parser("bench", help="benchmarks: envelope (stability map), perf (speed), "
                            "schemes (the paper scene per scheme), tradeoff (speed vs "
                            "accuracy, presets)")
@@ -321,6 +335,8 @@ def build_parser() -> argparse.ArgumentParser:
                        "results to results/ unless --results)")
     bench.set_defaults(func=cmd_bench)
 
+
+def _add_foam(sub):
     foam = sub.add_parser("foam", help="the scene in OpenFOAM interFoam (VOF) -> results.h5 in "
                           "the SPH layout; --report: the SPH-vs-VOF cross-check report")
     foam.add_argument("scene", nargs="?", help="scene file (TOML); not with --report")
@@ -336,6 +352,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="--report: resolution of the referee dam breaks (as seawall validate)")
     foam.set_defaults(func=cmd_foam)
 
+
+def _add_results_tools(sub):
     red = sub.add_parser("reduce", help="dumps of a run directory -> results.h5 (wall pressures)")
     red.add_argument("run_dir")
     red.set_defaults(func=cmd_reduce)
@@ -343,7 +361,6 @@ def build_parser() -> argparse.ArgumentParser:
     plot = sub.add_parser("plot", help="results.h5 of a run directory -> PNG figures")
     plot.add_argument("run_dir")
     plot.set_defaults(func=cmd_plot)
-    return parser
 
 
 def main(argv: list[str] | None = None) -> int:

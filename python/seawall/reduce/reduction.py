@@ -52,70 +52,33 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
     wall_path = rd.find_dump(WALL_DUMP)
     if wall_path is None:
         raise FileNotFoundError(f"no {WALL_DUMP}(.gz) in {rd.path}")
-    warnings = []
-    band = d.get("probe_band")
-    if band is not None and float(band) < 2.0 * float(d["h"]):
-        warnings.append(f"probe_band {band} m is narrower than the kernel support "
-                        f"{2 * float(d['h'])} m: wall sums miss particles")
-    if band is not None and probe_offset + 2.0 * float(d["h"]) > float(band) + 1e-12:
-        warnings.append(f"probe_offset {probe_offset} m + support 2h reaches beyond the dump "
-                        f"band {band} m: sums miss particles (widen output.probe_band)")
-    def wall_pressure(reader):
-        if reader.n_frames == 0 and reader.corrupt is not None:
-            raise reader.corrupt  # no frame before the damaged one
-        wp = WallPressure(reader, d["x_wall"] - probe_offset, d["probe_heights"],
-                          rho0=d["rho0"], c0=d["c0"], gamma=d["gamma"], h=d["h"],
-                          mass=d["mass"], dt=d["dt"], g=d["g"], kernel=kernel,
-                          alpha_cut=alpha_cut, wet_threshold=wet_threshold, y_swl=d["y_swl"],
-                          y_wall_toe=d["y_wall_toe"],
-                          wall_type=WALL_LAYER if meta.walls == "lj+adami" else None)
-        if n_workers > 1 and wp._trajectory.n_frames >= n_workers:
-            wp.run(backend="multiprocessing", n_workers=int(n_workers))
-        else:
-            wp.run()
-        return wp
-
-    wp, corrupt = _good_frames(wall_path, d["dt"], wall_pressure)
+    warnings = _band_warnings(d, probe_offset)
+    wp, corrupt = _good_frames(wall_path, d["dt"], lambda reader: _wall_pressure(
+        reader, d, probe_offset=probe_offset, kernel=kernel, alpha_cut=alpha_cut,
+        wet_threshold=wet_threshold, walls=meta.walls, n_workers=n_workers))
     warnings += wp.results.warnings
     wp._trajectory.close()
 
-    paddle = None
-    pad_path = rd.paddle_dat
-    if pad_path.is_file():
-        paddle = read_paddle(pad_path)
-        law = d.get("paddle")
-        if law:
-            paddle["x_commanded"] = paddle_position(
-                paddle["time"], law["x0"], law["amplitude"], law["lam"], law["omega"],
-                law.get("t_start", 0.0))
-        else:
-            paddle["x_commanded"] = np.full(paddle["time"].shape, np.nan)
-            warnings.append("paddle.dat present but run.json has no paddle law")
-
-    surface = None
+    paddle = _paddle(rd, d, warnings)
+    surface = gap = gauges = None
+    snap_corrupt = gauge_corrupt = None
     snap_path = rd.find_dump(SNAP_DUMP)
-    snap_corrupt = None
     if snap_path is not None:
         surface, snap_corrupt = _good_frames(
             snap_path, d["dt"], lambda reader: free_surface(reader, d["dx"], d["x_wall"], d["dt"],
-                                        h=d.get("h")))
+                                                            h=d.get("h")))
         warnings += surface.pop("warnings")
-
-    gap = None
-    if snap_path is not None and d.get("paddle"):
-        gap, gap_corrupt = _good_frames(
-            snap_path, d["dt"], lambda reader: paddle_gap(reader, d["dx"], d["y_swl"], d["dt"]))
-        warnings += gap.pop("warnings")
-        snap_corrupt = snap_corrupt or gap_corrupt
-
-    gauges = None
+        if d.get("paddle"):
+            gap, gap_corrupt = _good_frames(
+                snap_path, d["dt"],
+                lambda reader: paddle_gap(reader, d["dx"], d["y_swl"], d["dt"]))
+            warnings += gap.pop("warnings")
+            snap_corrupt = snap_corrupt or gap_corrupt
     gauge_path = rd.find_dump(GAUGE_DUMP)
-    gauge_corrupt = None
-    gauge_x = meta.gauges
-    if gauge_path is not None and gauge_x:
+    if gauge_path is not None and meta.gauges:
         gauges, gauge_corrupt = _good_frames(
             gauge_path, d["dt"], lambda reader: gauge_elevation(
-                reader, gauge_x, h=d["h"], mass=d["mass"], y_swl=d["y_swl"], dt=d["dt"],
+                reader, meta.gauges, h=d["h"], mass=d["mass"], y_swl=d["y_swl"], dt=d["dt"],
                 kernel=kernel, dx=d["dx"]))
         warnings += gauges.pop("warnings")
 
@@ -128,16 +91,68 @@ def reduce_run(run_dir, output=None, *, kernel=None, alpha_cut=2.0, wet_threshol
                       paddle_gap=gap,
                       scene=dict(meta.scene), run_versions=dict(meta.versions),
                       attrs=attrs, warnings=warnings)
-    for err, kept in ((corrupt, int(wp.n_frames)),
-                      (snap_corrupt, len(surface["time"]) if surface else 0),
-                      (gauge_corrupt, len(gauges["time"]) if gauges else 0)):
+    _raise_first_damage(out, ((corrupt, int(wp.n_frames)),
+                              (snap_corrupt, len(surface["time"]) if surface else 0),
+                              (gauge_corrupt, len(gauges["time"]) if gauges else 0)))
+    return out
+
+
+def _band_warnings(d, probe_offset):
+    """What the near-wall dump's band leaves out of the probes' kernel sums."""
+    band, support = d.get("probe_band"), 2.0 * float(d["h"])
+    warnings = []
+    if band is not None and float(band) < support:
+        warnings.append(f"probe_band {band} m is narrower than the kernel support "
+                        f"{support} m: wall sums miss particles")
+    if band is not None and probe_offset + support > float(band) + 1e-12:
+        warnings.append(f"probe_offset {probe_offset} m + support 2h reaches beyond the dump "
+                        f"band {band} m: sums miss particles (widen output.probe_band)")
+    return warnings
+
+
+def _wall_pressure(reader, d, *, probe_offset, kernel, alpha_cut, wet_threshold, walls,
+                   n_workers):
+    """WallPressure over `reader`'s frames, run (on n_workers processes when > 1)."""
+    if reader.n_frames == 0 and reader.corrupt is not None:
+        raise reader.corrupt  # no frame before the damaged one
+    wp = WallPressure(reader, d["x_wall"] - probe_offset, d["probe_heights"],
+                      rho0=d["rho0"], c0=d["c0"], gamma=d["gamma"], h=d["h"],
+                      mass=d["mass"], dt=d["dt"], g=d["g"], kernel=kernel,
+                      alpha_cut=alpha_cut, wet_threshold=wet_threshold, y_swl=d["y_swl"],
+                      y_wall_toe=d["y_wall_toe"],
+                      wall_type=WALL_LAYER if walls == "lj+adami" else None)
+    if n_workers > 1 and wp._trajectory.n_frames >= n_workers:
+        wp.run(backend="multiprocessing", n_workers=int(n_workers))
+    else:
+        wp.run()
+    return wp
+
+
+def _paddle(rd, d, warnings):
+    """paddle.dat with the commanded position of run.json's law, or None without the file."""
+    if not rd.paddle_dat.is_file():
+        return None
+    paddle = read_paddle(rd.paddle_dat)
+    law = d.get("paddle")
+    if law:
+        paddle["x_commanded"] = paddle_position(
+            paddle["time"], law["x0"], law["amplitude"], law["lam"], law["omega"],
+            law.get("t_start", 0.0))
+    else:
+        paddle["x_commanded"] = np.full(paddle["time"].shape, np.nan)
+        warnings.append("paddle.dat present but run.json has no paddle law")
+    return paddle
+
+
+def _raise_first_damage(out, damages):
+    """Raise the first (DumpCorruptError, frames kept) of `damages`, naming the saved file."""
+    for err, kept in damages:
         if err is not None:
             saved = DumpCorruptError(err.filename, err.frame, f"{err.reason}; the {kept} frames "
                                      f"before it are reduced and saved in {out}",
                                      step=err.step, byte=err.byte)
             saved.results_path = out
             raise saved from err
-    return out
 
 
 def _good_frames(path, dt, reduce):
