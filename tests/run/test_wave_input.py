@@ -124,6 +124,105 @@ def test_lammps_particles_are_exactly_the_python_geometry(two_runs):
     assert counts["total"] == len(snap["id"])
 
 
+def particles_only(dest: Path) -> Path:
+    """wave.in up to its particles (the -var list, checks.in, derived.in, geometry.in; what a
+    fresh run has before its interactions), then every atom at full precision into
+    particles.dump (run 0 for the density compute), in a run-directory layout."""
+    head = WAVE_IN.read_text().split("label resume", 1)[0]
+    run_dir_layout(dest)
+    script = dest / "particles_only.in"
+    script.write_text(head + "compute rho all sph/rho/atom\nthermo_style custom step atoms\nrun 0\n"
+                      "write_dump all custom particles.dump id type x y z c_rho "
+                      "modify format float %.17g\n")
+    return script
+
+
+def particles_of(scene, cwd: Path, ranks: int = 1) -> dict[str, np.ndarray]:
+    """The atoms geometry.in makes for `scene`, by id: id, type, x, y, rho."""
+    run_lammps(input=particles_only(cwd), cwd=cwd, ranks=ranks, timeout=300,
+               variables={**lammps_vars(scene), "wavedir": "wave"})
+    lines = (cwd / "particles.dump").read_text().splitlines()
+    n = int(lines[3])
+    cols = lines[8].split()[2:]
+    rows = [line.split() for line in lines[9:9 + n]]
+    data = {c: np.array([r[i] for r in rows], dtype=float) for i, c in enumerate(cols)}
+    by_id = np.argsort(data["id"])
+    return {c: v[by_id] for c, v in data.items()}
+
+
+EXACT_SCENES = {  # every branch of geometry.in: slope from the paddle, flat then slope, no
+    # paddle, a shorter fill (a water column), the Adami layers, 1/30 m (not a short decimal)
+    "paper": ("seawall_paper.toml", {"resolution.dx": HAND_DX}),
+    "small_toe_adami": ("seawall_small.toml", {"resolution.dx": 0.03, "geometry.x_toe": 1.0,
+                                               "walls.treatment": "lj+adami"}),
+    "tank_adami": ("tank_hydrostatic.toml", {"resolution.dx": 0.05, "walls.treatment": "lj+adami"}),
+    "dambreak": ("dambreak_martin_moyce.toml", {"resolution.dx": 0.01}),
+    "flume_1_30": ("flume_biesel.toml", {"resolution.dx": 1.0 / 30.0}),
+}
+
+
+@pytest.mark.parametrize("case", sorted(EXACT_SCENES))
+def test_lammps_particles_are_bit_equal_to_the_python_geometry(tmp_path, case):
+    """geometry.in puts every particle where seawall.scene.geometry does, to the last bit, with
+    the hydrostatic density of its height; ids follow the creation order: the fluid column by
+    column from the paddle, each column from the bed up."""
+    name, replace = EXACT_SCENES[case]
+    scene = load_scene(SCENES / name).replace(replace)
+    atoms = particles_of(scene, tmp_path)
+    assert np.array_equal(atoms["id"], np.arange(1, len(atoms["id"]) + 1))
+    bound = geometry.boundary_particles(scene)
+    expected = {geometry.FLUID: geometry.fluid_particles(scene), geometry.BOUNDARY: bound["walls"],
+                geometry.PADDLE: bound["paddle"],
+                geometry.WALL_LAYER: bound.get("wall_layers", np.empty((0, 2))),
+                geometry.PADDLE_LAYER: bound.get("paddle_layers", np.empty((0, 2)))}
+    assert len(atoms["id"]) == sum(len(xy) for xy in expected.values())
+    by_position = lambda p: p[np.lexsort((p[:, 1], p[:, 0]))]  # noqa: E731
+    for atom_type, xy in expected.items():
+        mine = atoms["type"] == atom_type
+        got = np.column_stack([atoms["x"][mine], atoms["y"][mine]])
+        assert got.shape == xy.shape, atom_type
+        assert np.array_equal(by_position(got), by_position(xy)), atom_type
+    fluid = atoms["type"] == geometry.FLUID
+    x, y = atoms["x"][fluid], atoms["y"][fluid]
+    assert np.all(np.diff(x) >= 0) and np.all((np.diff(x) > 0) | (np.diff(y) > 0))
+    # the hydrostatic start: the Tait EOS inverted for rho0 g (still-water level - y)
+    d = derived(scene)
+    B = d["c0"] ** 2 * scene.fluid.rho0 / 7.0
+    rho = scene.fluid.rho0 * (1.0 + scene.fluid.rho0 * scene.fluid.g
+                              * (geometry.y_swl(scene) - y) / B) ** (1.0 / 7.0)
+    np.testing.assert_allclose(atoms["c_rho"][fluid], rho, rtol=1e-13, atol=0)
+    assert np.all(atoms["c_rho"][~fluid] == scene.fluid.rho0)
+
+
+@pytest.mark.mpi
+def test_two_ranks_make_the_same_atoms_with_the_same_ids(tmp_path):
+    name, replace = EXACT_SCENES["small_toe_adami"]
+    scene = load_scene(SCENES / name).replace(replace)
+    one = particles_of(scene, tmp_path / "np1")
+    two = particles_of(scene, tmp_path / "np2", ranks=2)
+    for column in ("id", "type", "x", "y", "c_rho"):
+        assert np.array_equal(one[column], two[column]), column
+
+
+def test_the_set_up_runs_the_same_commands_at_any_resolution(tmp_path):
+    """No loop over columns or particles: the particles are a fixed number of create_atoms
+    calls, so the set-up's command count (LAMMPS echoes each one in log.lammps) does not grow
+    with the particle count (per-particle create_atoms took minutes on 2 ranks of a busy
+    machine at paper resolution; results/setup.md)."""
+    scene = load_scene(SCENES / "seawall_paper.toml")
+    executed = {}
+    for dx in (0.1, 0.05):
+        cwd = tmp_path / f"dx{dx}"
+        atoms = particles_of(scene.replace({"resolution.dx": dx}), cwd)
+        log = (cwd / "log.lammps").read_text().splitlines()
+        executed[dx] = ([line for line in log if line.startswith("create_atoms")],
+                        len(log), len(atoms["id"]))
+    (calls_coarse, lines_coarse, n_coarse), (calls_fine, lines_fine, n_fine) = executed.values()
+    assert n_fine > 3.5 * n_coarse
+    assert len(calls_coarse) == len(calls_fine) <= 12
+    assert abs(lines_fine - lines_coarse) <= 5  # the same commands, a few lines of messages
+
+
 def test_scene_without_paddle_or_snapshots_emits_no_such_commands(tmp_path):
     """Model only what the scene requires: the tank has no paddle and asks for no snapshots."""
     scene = load_scene(SCENES / "tank_hydrostatic.toml")
