@@ -6,6 +6,8 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 PLUGIN := lammps_plugins/seawallplugin.so
+# the reducer's C parser of text dumps (seawall.io.fastparse; numpy.loadtxt without it)
+DUMPPARSE := python/seawall/io/_dumpparse.so
 NP ?= 2
 
 # the environment every target (and every LAMMPS run it starts) sees
@@ -17,7 +19,7 @@ export MPLBACKEND := Agg
 
 .PHONY: setup plugin test demo plugin-demo bench clean foam-setup
 
-setup: $(STAMP) $(PLUGIN)
+setup: $(STAMP) $(PLUGIN) $(DUMPPARSE)
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -31,6 +33,10 @@ $(PLUGIN): $(STAMP) $(wildcard lammps_plugins/*.cpp lammps_plugins/*.h) lammps_p
 	$(MAKE) -C lammps_plugins VENV=$(CURDIR)/$(VENV)
 
 plugin: $(PLUGIN)
+
+# the system gcc; no fused multiply-add and no fast-math: its doubles must be loadtxt's
+$(DUMPPARSE): python/seawall/io/_dumpparse.c
+	gcc -O2 -fPIC -shared -ffp-contract=off -fno-fast-math -Wall -Wextra -o $@ $<
 
 test: setup foam-setup
 	$(PY) -m pytest
@@ -67,4 +73,5 @@ bench: setup
 
 clean:
 	$(MAKE) -C lammps_plugins clean
+	rm -f $(DUMPPARSE)
 	rm -rf runs

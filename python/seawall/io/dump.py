@@ -6,8 +6,9 @@ follow (it sizes frames by the first one: a growing count raises "Number of atom
 trajectory changed", a shrinking one silently loses frames); it also shifts every frame so
 that the box's lower corner is at the origin, and reads float32.  :class:`LammpsDump` is
 therefore our own reader: it indexes the frames once, reads only the columns asked for,
-parses many frames per call to ``numpy.loadtxt`` (a binary dump: ``numpy.frombuffer``, no
-parsing) and presents the small trajectory interface that
+parses many frames per call to the C parser of :mod:`seawall.io.fastparse` (``numpy.loadtxt``
+where that is not built or meets a line it does not take: the same doubles; a binary dump:
+``numpy.frombuffer``, no parsing) and presents the small trajectory interface that
 :class:`MDAnalysis.analysis.base.AnalysisBase` iterates over.
 
 A last frame cut short (a run stopped while writing) is dropped and reported; a damaged frame
@@ -28,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from seawall.errors import DamagedFile
+from seawall.io import fastparse
 
 log = logging.getLogger(__name__)
 
@@ -677,17 +679,60 @@ class LammpsDump:
             return
         starts, ends = self._atoms_offsets[batch].tolist(), self._ends[batch].tolist()
         counts = self.n_atoms[batch].tolist()
-        blocks = []
+        runs = []  # (raw bytes, first, last + 1) per run of consecutive frames: one read each
         k = 0
-        while k < len(batch):  # one read per run of consecutive frames
+        while k < len(batch):
             m = k
             while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
                 m += 1
-            start = starts[k]
-            fh.seek(start)
-            raw = _read(fh, ends[m] - start)
-            for n in range(k, m + 1):
-                block = raw[starts[n] - start:ends[n] - start]
+            fh.seek(starts[k])
+            runs.append((_read(fh, ends[m] - starts[k]), k, m + 1))
+            k = m + 1
+        total = sum(counts)
+        ncols = len(self.columns)
+        if total == 0 or ncols == 0:
+            table = np.empty((total, ncols))
+        else:
+            table = self._parse_fast(runs, starts, ends, counts, total)
+            if table is None:
+                table = self._parse_blocks(runs, batch, starts, ends, counts)
+        columns, dt, lo, hi = self.columns, self.dt, self.box_lo, self.box_hi
+        a = 0
+        for f, n in zip(batch, counts):
+            rows = table[a:a + n]
+            a += n
+            step = int(self.steps[f])
+            yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
+                            {c: rows[:, i] for i, c in enumerate(columns)}, n)
+
+    def _parse_fast(self, runs, starts, ends, counts, total):
+        """The batch's table from the C parser (seawall.io.fastparse): the same doubles as
+        loadtxt; None if it is not built or a line is not one it takes (then loadtxt)."""
+        if not fastparse.available():
+            return None
+        colmap = fastparse.column_map(len(self.file_columns), self._usecols)
+        if colmap is None:
+            return None
+        table = np.empty((total, len(self.columns)))
+        row = 0
+        for raw, k, m in runs:
+            base = starts[k]
+            n = sum(counts[k:m])
+            if not fastparse.parse_frames(raw, [s - base for s in starts[k:m]],
+                                          [e - base for e in ends[k:m]], counts[k:m],
+                                          len(self.file_columns), colmap, table[row:row + n]):
+                return None
+            row += n
+        return table
+
+    def _parse_blocks(self, runs, batch, starts, ends, counts):
+        """The batch's table from numpy.loadtxt: every frame's atom lines counted against its
+        header (DumpCorruptError if they differ or a line does not parse)."""
+        blocks = []
+        for raw, k, m in runs:
+            base = starts[k]
+            for n in range(k, m):
+                block = raw[starts[n] - base:ends[n] - base]
                 if not self._lines_checked:  # (the stop-mode index has counted them)
                     n_lines = block.count(b"\n")
                     if n_lines != counts[n]:
@@ -697,23 +742,10 @@ class LammpsDump:
                                                step=int(self.steps[f]),
                                                byte=int(self._offsets[f]))
                 blocks.append(block)
-            k = m + 1
-        total = sum(counts)
-        ncols = len(self.columns)
-        if total == 0 or ncols == 0:
-            table = np.empty((total, ncols))
-        else:
-            table = self._parse_lines(b"".join(blocks))
-            if table is None:
-                self._raise_unreadable(batch, blocks)
-        columns, dt, lo, hi = self.columns, self.dt, self.box_lo, self.box_hi
-        a = 0
-        for f, n in zip(batch, counts):
-            rows = table[a:a + n]
-            a += n
-            step = int(self.steps[f])
-            yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
-                            {c: rows[:, i] for i, c in enumerate(columns)}, n)
+        table = self._parse_lines(b"".join(blocks))
+        if table is None or len(table) != sum(counts):  # (loadtxt skips blank lines)
+            self._raise_unreadable(batch, blocks, counts)
+        return table
 
     def _parse_lines(self, text: bytes):
         """The atom lines `text` as a float table of the selected columns; None if one does
@@ -737,17 +769,21 @@ class LammpsDump:
         except ValueError:
             return None
 
-    def _raise_unreadable(self, batch, blocks):
-        """A batch did not parse: raise DumpCorruptError for its first unreadable frame."""
-        for f, block in zip(batch, blocks):
-            if not block.strip():
+    def _raise_unreadable(self, batch, blocks, counts):
+        """A batch did not parse (or gave another number of rows: loadtxt skips a blank
+        line): raise DumpCorruptError for its first unreadable frame."""
+        for f, block, n in zip(batch, blocks, counts):
+            if not block.strip() and n == 0:
                 continue
             try:
-                np.loadtxt(io.BytesIO(block), usecols=self._usecols, ndmin=2, dtype=float,
-                           comments=None)
+                rows = np.loadtxt(io.BytesIO(block), usecols=self._usecols, ndmin=2,
+                                  dtype=float, comments=None)
             except ValueError as exc:
                 raise DumpCorruptError(self.filename, int(f), f"atom lines do not parse: {exc}",
                                        step=int(self.steps[f]),
                                        byte=int(self._offsets[f])) from None
+            if len(rows) != n:
+                raise DumpCorruptError(self.filename, int(f), f"has {len(rows)} readable atom "
+                                       f"lines (a blank one?), header says {n}",
+                                       step=int(self.steps[f]), byte=int(self._offsets[f]))
         raise DumpCorruptError(self.filename, int(batch[0]), "atom lines do not parse")
-
