@@ -36,44 +36,47 @@ static locale_t c_locale(void)
     return loc;
 }
 
-/* the number in [p, e): 0 and *v set, or -1 if it is not a decimal number */
-static int parse_number(const char *p, const char *e, double *v)
+/* the number starting at p, ended by a space, tab, '\r' or '\n': 0 with *v and *end set,
+ * or -1 if it is not a decimal number */
+static inline int parse_number(const char *p, const char **end, double *v)
 {
     const char *s = p;
     int neg = 0;
-    if (p < e && (*p == '+' || *p == '-')) neg = (*p++ == '-');
+    if (*p == '+' || *p == '-') neg = (*p++ == '-');
     uint64_t mant = 0;
     int ndig = 0;      /* significant digits in mant */
-    int dropped = 0;   /* significant digits beyond 19 (before the point: scale up) */
+    int dropped = 0;   /* significant digits beyond 19 before the point (scale up) */
     int frac = 0;      /* digits after the point taken into mant */
     int any = 0, exact = 1;
-    for (; p < e && *p >= '0' && *p <= '9'; p++) {
+    while (*p == '0') { p++; any = 1; }
+    for (; (unsigned)(*p - '0') < 10; p++) {
         any = 1;
-        if (mant == 0 && *p == '0') continue;
         if (ndig < 19) { mant = mant * 10 + (uint64_t)(*p - '0'); ndig++; }
         else { dropped++; if (*p != '0') exact = 0; }
     }
-    if (p < e && *p == '.') {
+    if (*p == '.') {
         p++;
-        for (; p < e && *p >= '0' && *p <= '9'; p++) {
+        if (mant == 0)
+            while (*p == '0') { p++; frac++; any = 1; }
+        for (; (unsigned)(*p - '0') < 10; p++) {
             any = 1;
-            if (mant == 0 && *p == '0') { frac++; continue; }
             if (ndig < 19) { mant = mant * 10 + (uint64_t)(*p - '0'); ndig++; frac++; }
             else if (*p != '0') exact = 0;
         }
     }
     if (!any) return -1;
     long ex = 0;
-    if (p < e && (*p == 'e' || *p == 'E')) {
+    if (*p == 'e' || *p == 'E') {
         p++;
         int eneg = 0;
-        if (p < e && (*p == '+' || *p == '-')) eneg = (*p++ == '-');
-        if (p >= e || *p < '0' || *p > '9') return -1;
-        for (; p < e && *p >= '0' && *p <= '9'; p++)
+        if (*p == '+' || *p == '-') eneg = (*p++ == '-');
+        if ((unsigned)(*p - '0') >= 10) return -1;
+        for (; (unsigned)(*p - '0') < 10; p++)
             if (ex < 100000) ex = ex * 10 + (*p - '0');
         if (eneg) ex = -ex;
     }
-    if (p != e) return -1;
+    if (*p != ' ' && *p != '\t' && *p != '\n' && *p != '\r') return -1;
+    *end = p;
     if (mant == 0) { *v = neg ? -0.0 : 0.0; return 0; }
     long pw = ex + dropped - frac;
     if (exact && mant <= (UINT64_C(1) << 53) && pw >= -22 && pw <= 22) {
@@ -84,15 +87,17 @@ static int parse_number(const char *p, const char *e, double *v)
     }
     /* the rest: glibc's correctly rounded conversion of the same text */
     char tmp[128];
-    size_t n = (size_t)(e - s);
+    size_t n = (size_t)(p - s);
     if (n >= sizeof tmp) return -1;
     memcpy(tmp, s, n);
     tmp[n] = '\0';
-    char *end = NULL;
-    *v = strtod_l(tmp, &end, c_locale());
-    return end == tmp + n ? 0 : -1;
+    char *stop = NULL;
+    *v = strtod_l(tmp, &stop, c_locale());
+    return stop == tmp + n ? 0 : -1;
 }
 
+/* buf must be followed by a byte that is not a digit, sign, point, letter or whitespace
+ * other than '\n' (a Python bytes object's terminating NUL): scanning stops there. */
 int64_t sw_parse_frames(const char *buf, const int64_t *starts, const int64_t *ends,
                         const int64_t *counts, int64_t nframes, int nfields,
                         const int *colmap, int ncols, double *out)
@@ -100,24 +105,26 @@ int64_t sw_parse_frames(const char *buf, const int64_t *starts, const int64_t *e
     int64_t line = 0;
     for (int64_t f = 0; f < nframes; f++) {
         const char *p = buf + starts[f], *end = buf + ends[f];
-        for (int64_t l = 0; l < counts[f]; l++, line++) {
-            const char *nl = memchr(p, '\n', (size_t)(end - p));
-            if (nl == NULL) return line + 1;
-            const char *q = nl;
-            if (q > p && q[-1] == '\r') q--;
+        double *row = out + line * ncols;
+        for (int64_t l = 0; l < counts[f]; l++, line++, row += ncols) {
             int k = 0;
-            double *row = out + line * ncols;
             while (1) {
-                while (p < q && (*p == ' ' || *p == '\t')) p++;
-                if (p == q) break;
-                const char *t = p;
-                while (p < q && *p != ' ' && *p != '\t') p++;
+                while (*p == ' ' || *p == '\t') p++;
+                if (*p == '\n' || (*p == '\r' && p[1] == '\n')) break;
                 if (k >= nfields) return line + 1;
                 int c = colmap[k++];
-                if (c >= 0 && parse_number(t, p, row + c) != 0) return line + 1;
+                if (c >= 0) {
+                    if (parse_number(p, &p, row + c) != 0) return line + 1;
+                } else {
+                    const char *t = p;
+                    while ((unsigned char)*p > ' ') p++;
+                    if (p == t || (*p != ' ' && *p != '\t' && *p != '\n' && *p != '\r'))
+                        return line + 1;
+                }
             }
             if (k != nfields) return line + 1;
-            p = nl + 1;
+            p += *p == '\r' ? 2 : 1;
+            if (p > end) return line + 1;
         }
         if (p != end) return line + 1;  /* more lines than counts[f] */
     }

@@ -634,52 +634,41 @@ class LammpsDump:
         return self._iter_frames(np.arange(self.n_frames))
 
     def _iter_frames(self, indices):
-        """Yield DumpFrames for `indices`, parsing up to batch_atoms lines per loadtxt call."""
-        pos = 0
-        total = len(indices)
-        while pos < total:
-            stop = pos + 1
-            acc = int(self.n_atoms[indices[pos]])
-            while stop < total and acc + self.n_atoms[indices[stop]] <= self.batch_atoms:
-                acc += int(self.n_atoms[indices[stop]])
-                stop += 1
-            batch = indices[pos:stop]
-            yield from self._parse_batch(batch)
-            pos = stop
-
-    def _parse_batch_binary(self, batch):
-        fh = self._file()
-        columns, usecols, dt = self.columns, list(self._usecols), self.dt
-        lo, hi = self.box_lo, self.box_hi
-        nfield = len(self.file_columns)
-        k = 0
-        while k < len(batch):  # one read per run of consecutive frames
-            m = k
-            while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
-                m += 1
-            start = int(self._offsets[batch[k]])
-            fh.seek(start)
-            raw = _read(fh, int(self._ends[batch[m]]) - start)
-            for f in batch[k:m + 1]:
-                n = int(self.n_atoms[f])
-                parts = [np.frombuffer(raw, dtype="<f8", count=c, offset=o - start)
-                         for o, c in self._chunks[f]]
-                flat = parts[0] if len(parts) == 1 else np.concatenate(parts or [np.empty(0)])
-                table = flat.reshape(n, nfield)[:, usecols]  # a copy: writeable, own memory
+        """Yield DumpFrames for `indices`, parsing up to batch_atoms lines per parser call."""
+        columns, dt, lo, hi = self.columns, self.dt, self.box_lo, self.box_hi
+        for batch, counts, table in self.iter_batches(indices):
+            a = 0
+            for f, n in zip(batch.tolist(), counts.tolist()):
+                rows = table[a:a + n]
+                a += n
                 step = int(self.steps[f])
                 yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
-                                {c: table[:, i] for i, c in enumerate(columns)}, n)
-            k = m + 1
+                                {c: rows[:, i] for i, c in enumerate(columns)}, n)
 
-    def _parse_batch(self, batch):
+    def iter_batches(self, indices):
+        """The frames `indices` (in that order) in batches of about batch_atoms atoms, without
+        a DumpFrame per frame: (frames, counts, table) per batch, with frames the frame
+        indices (int64), counts their atom counts and table the columns asked for
+        (``columns``) of their atoms as float64, one row per atom, frame after frame (the
+        rows a frame's DumpFrame holds)."""
+        indices = np.asarray(indices, dtype=np.int64)
+        counts = self.n_atoms[indices] if len(indices) else np.empty(0, dtype=np.int64)
+        pos, total = 0, len(indices)
+        while pos < total:
+            stop = pos + 1
+            acc = int(counts[pos])
+            while stop < total and acc + counts[stop] <= self.batch_atoms:
+                acc += int(counts[stop])
+                stop += 1
+            batch = indices[pos:stop]
+            yield batch, counts[pos:stop], self._batch_table([int(f) for f in batch])
+            pos = stop
+
+    def _runs(self, batch, starts, ends):
+        """(raw bytes, first, last + 1) per run of consecutive frames of `batch`, each read
+        at once from starts[first] to ends[last]."""
         fh = self._file()
-        batch = [int(f) for f in batch]
-        if self.binary:
-            yield from self._parse_batch_binary(batch)
-            return
-        starts, ends = self._atoms_offsets[batch].tolist(), self._ends[batch].tolist()
-        counts = self.n_atoms[batch].tolist()
-        runs = []  # (raw bytes, first, last + 1) per run of consecutive frames: one read each
+        runs = []
         k = 0
         while k < len(batch):
             m = k
@@ -688,22 +677,38 @@ class LammpsDump:
             fh.seek(starts[k])
             runs.append((_read(fh, ends[m] - starts[k]), k, m + 1))
             k = m + 1
+        return runs
+
+    def _batch_table_binary(self, batch):
+        usecols, nfield = list(self._usecols), len(self.file_columns)
+        starts, ends = self._offsets[batch].tolist(), self._ends[batch].tolist()
+        tables = []
+        for raw, k, m in self._runs(batch, starts, ends):
+            for f in batch[k:m]:
+                n = int(self.n_atoms[f])
+                parts = [np.frombuffer(raw, dtype="<f8", count=c, offset=o - starts[k])
+                         for o, c in self._chunks[f]]
+                flat = parts[0] if len(parts) == 1 else np.concatenate(parts or [np.empty(0)])
+                tables.append(flat.reshape(n, nfield)[:, usecols])
+        if len(tables) == 1:
+            return tables[0]  # (a copy: writeable, its own memory)
+        return np.concatenate(tables) if tables else np.empty((0, len(usecols)))
+
+    def _batch_table(self, batch):
+        """The selected columns of the atoms of the frames `batch` (a list of ints)."""
+        if self.binary:
+            return self._batch_table_binary(batch)
+        starts, ends = self._atoms_offsets[batch].tolist(), self._ends[batch].tolist()
+        counts = self.n_atoms[batch].tolist()
+        runs = self._runs(batch, starts, ends)
         total = sum(counts)
         ncols = len(self.columns)
         if total == 0 or ncols == 0:
-            table = np.empty((total, ncols))
-        else:
-            table = self._parse_fast(runs, starts, ends, counts, total)
-            if table is None:
-                table = self._parse_blocks(runs, batch, starts, ends, counts)
-        columns, dt, lo, hi = self.columns, self.dt, self.box_lo, self.box_hi
-        a = 0
-        for f, n in zip(batch, counts):
-            rows = table[a:a + n]
-            a += n
-            step = int(self.steps[f])
-            yield DumpFrame(f, step, float(step * dt), lo[f], hi[f],
-                            {c: rows[:, i] for i, c in enumerate(columns)}, n)
+            return np.empty((total, ncols))
+        table = self._parse_fast(runs, starts, ends, counts, total)
+        if table is None:
+            table = self._parse_blocks(runs, batch, starts, ends, counts)
+        return table
 
     def _parse_fast(self, runs, starts, ends, counts, total):
         """The batch's table from the C parser (seawall.io.fastparse): the same doubles as
