@@ -6,8 +6,10 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 PLUGIN := lammps_plugins/seawallplugin.so
-# the reducer's C parser of text dumps (seawall.io.fastparse; numpy.loadtxt without it)
+# the reducer's C parts: the parser of text dumps (seawall.io.fastparse; numpy.loadtxt
+# without it) and the wall-pressure kernel sums (seawall.reduce.fastsums; numpy without it)
 DUMPPARSE := python/seawall/io/_dumpparse.so
+WALLSUMS := python/seawall/reduce/_wallsums.so
 NP ?= 2
 
 # the environment every target (and every LAMMPS run it starts) sees
@@ -19,7 +21,7 @@ export MPLBACKEND := Agg
 
 .PHONY: setup plugin test demo plugin-demo bench clean foam-setup
 
-setup: $(STAMP) $(PLUGIN) $(DUMPPARSE)
+setup: $(STAMP) $(PLUGIN) $(DUMPPARSE) $(WALLSUMS)
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -37,6 +39,9 @@ plugin: $(PLUGIN)
 # the system gcc; no fused multiply-add and no fast-math: its doubles must be loadtxt's
 $(DUMPPARSE): python/seawall/io/_dumpparse.c
 	gcc -O2 -fPIC -shared -ffp-contract=off -fno-fast-math -Wall -Wextra -o $@ $<
+
+$(WALLSUMS): python/seawall/reduce/_wallsums.c
+	gcc -O2 -fPIC -shared -ffp-contract=off -fno-fast-math -Wall -Wextra -o $@ $< -lm
 
 test: setup foam-setup
 	$(PY) -m pytest
@@ -73,5 +78,5 @@ bench: setup
 
 clean:
 	$(MAKE) -C lammps_plugins clean
-	rm -f $(DUMPPARSE)
+	rm -f $(DUMPPARSE) $(WALLSUMS)
 	rm -rf runs

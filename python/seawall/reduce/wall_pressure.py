@@ -51,8 +51,10 @@ from MDAnalysis.analysis.results import ResultsGroup
 
 from seawall.io.dump import DumpCorruptError, LammpsDump
 from seawall.io.results import wall_units
-from seawall.model.kernels import KERNEL_NAMES, check_kernel_name, kernel_w, support_radius
+from seawall.model.kernels import (KERNEL_NAMES, check_kernel_name, kernel_w, lucy_norm,
+                                   support_radius)
 from seawall.model.physics import STANDARD_GRAVITY, tait_pressure
+from seawall.reduce import fastsums
 from seawall.reduce.checks import finite, positive
 from seawall.scene.geometry import FLUID
 
@@ -125,8 +127,34 @@ class WallPressure(AnalysisBase):
         return ResultsGroup(lookup=stack)
 
     def _compute(self, indexed_frames, verbose=None, *, progressbar_kwargs=None):
+        if self._universe is None and isinstance(self._trajectory, LammpsDump) and not verbose:
+            return self._compute_batches(indexed_frames)
         super()._compute(indexed_frames, verbose=verbose, progressbar_kwargs=progressbar_kwargs)
         self._flush()  # the frames still pending when this part of the trajectory ends
+        return self
+
+    def _compute_batches(self, indexed_frames):
+        """AnalysisBase._compute for a LammpsDump without a progress bar: the frames in the
+        reader's batches (LammpsDump.iter_batches), each batch's kernel sums at once, with no
+        per-frame Python; the same results as the frame-by-frame loop, which a Universe or
+        verbose=True takes (its frames gathered into the same sums by _flush)."""
+        frames = np.asarray(indexed_frames[:, 1], dtype=np.int64)
+        self._prepare_sliced_trajectory(slicer=frames)
+        self._prepare()
+        if len(frames) == 0:
+            return self
+        traj = self._trajectory
+        steps = traj.steps[frames]
+        self.frames[:] = frames
+        self.times[:] = steps * traj.dt
+        self.results.step[:] = steps
+        columns = traj.columns
+        cols = (None if self.fluid_type is None else columns.index("type"),
+                columns.index("x"), columns.index("y"), columns.index("c_rho"))
+        pos = 0
+        for batch, counts, table in traj.iter_batches(frames):
+            self._accumulate(np.arange(pos, pos + len(batch)), batch, counts, table, cols)
+            pos += len(batch)
         return self
 
     def __init__(self, dump, x_wall, probe_y, *, rho0, c0, h, mass, dt, gamma=7.0,
@@ -253,25 +281,60 @@ class WallPressure(AnalysisBase):
         if not self._pending:
             return
         pending, self._pending, self._pending_atoms = self._pending, [], 0
-        nz, R = self.probe_y.size, self.support
-        slots = np.array([f[0] for f in pending])
-        sizes = np.array([f[3].size for f in pending])
-        slot = np.repeat(np.arange(len(pending)), sizes)
-        x = np.concatenate([f[3] for f in pending])
-        y = np.concatenate([f[4] for f in pending])
-        rho = np.concatenate([f[5] for f in pending])
+        columns = [np.concatenate([f[k] for f in pending]) for k in (3, 4, 5)]
         if self.fluid_type is not None:
-            fluid = np.concatenate([f[2] for f in pending]) == self.fluid_type
-            slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
-        self.results.n_particles[slots] = np.bincount(slot, minlength=len(pending))
-        bad = ~(rho > 0)
-        if bad.any():
-            first = pending[slot[np.argmax(bad)]]
-            raise DumpCorruptError(getattr(self._trajectory, "filename", "dump"), first[1],
-                                   "non-positive or NaN density in c_rho",
-                                   step=int(self.results.step[first[0]]))
-        near = np.abs(x - self.x_wall) < R
-        slot, x, y, rho = slot[near], x[near], y[near], rho[near]
+            columns.insert(0, np.concatenate([f[2] for f in pending]))
+        cols = (None, 0, 1, 2) if self.fluid_type is None else (0, 1, 2, 3)
+        self._accumulate(np.array([f[0] for f in pending]), np.array([f[1] for f in pending]),
+                         np.array([f[3].size for f in pending]), np.column_stack(columns), cols)
+
+    def _accumulate(self, slots, frames, sizes, table, cols):
+        """Kernel sums at all probes for the frames of result rows `slots` (their indices in
+        the file `frames`), whose atoms are the rows of `table`, `sizes` of them per frame,
+        frame after frame; cols = the table's columns of type (None: fluid only), x, y and
+        c_rho. With the C loops (seawall.reduce.fastsums, Lucy kernel) the selection and the
+        pair sums are theirs, the pressures numpy's; otherwise all numpy: the same numbers."""
+        nz, R = self.probe_y.size, self.support
+        itype, ix, iy, irho = cols
+        fast = self.kernel == "lucy" and fastsums.available()
+        if fast:
+            table = np.ascontiguousarray(table, dtype=np.float64)
+            n_particles, bad_row, slot, x, y, rho = fastsums.wall_select(
+                sizes, table, itype=itype, ix=ix, iy=iy, irho=irho,
+                fluid_type=0.0 if self.fluid_type is None else float(self.fluid_type),
+                x_wall=self.x_wall, support=R)
+            self.results.n_particles[slots] = n_particles
+            first = (None if bad_row is None
+                     else int(np.searchsorted(np.cumsum(sizes), bad_row, "right")))
+        else:
+            slot = np.repeat(np.arange(len(slots)), sizes)
+            x, y, rho = table[:, ix], table[:, iy], table[:, irho]
+            if itype is not None:
+                fluid = table[:, itype] == self.fluid_type
+                slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
+            self.results.n_particles[slots] = np.bincount(slot, minlength=len(slots))
+            bad = ~(rho > 0)
+            first = slot[np.argmax(bad)] if bad.any() else None
+        if first is not None:
+            raise DumpCorruptError(getattr(self._trajectory, "filename", "dump"),
+                                   int(frames[first]), "non-positive or NaN density in c_rho",
+                                   step=int(self.results.step[slots[first]]))
+        if not fast:
+            near = np.abs(x - self.x_wall) < R
+            slot, x, y, rho = slot[near], x[near], y[near], rho[near]
+        volume = self.mass / rho  # per particle, then gathered per pair
+        p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
+        if fast:  # the pair loop below in C: the same operations in the same order
+            ks = np.zeros((len(slots), nz))
+            nn = np.zeros((len(slots), nz), dtype=np.int64)
+            pvw = np.zeros((len(slots), nz))
+            fastsums.wall_sums_lucy(slot, x, y, volume, p_volume, self.probe_y,
+                                    x_wall=self.x_wall, support=R, norm=lucy_norm(R, 2),
+                                    kernel_sum=ks, n_neighbours=nn, sum_pvw=pvw)
+            self.results.kernel_sum[slots] = ks
+            self.results.n_neighbours[slots] = nn
+            self.results.sum_pvw[slots] = pvw
+            return
         # Each particle reaches the probes within the chord |y_j - y_k| < c_k of the support
         # circle, c_k = sqrt(R^2 - (x_wall - x_k)^2); probe_y is sorted, so two
         # searchsorted calls give every particle's probe range, with no sort of particles.
@@ -289,10 +352,8 @@ class WallPressure(AnalysisBase):
         ddx = ddx[k]
         r = np.sqrt(ddx * ddx + ddy * ddy)
         w = kernel_w(self.kernel, r, self.h, 2)  # 0 outside the support
-        volume = self.mass / rho  # per particle, then gathered per pair
-        p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
         row = slot[k] * nz + j  # (frame slot, probe) of each pair
-        n = len(pending) * nz
+        n = len(slots) * nz
         self.results.kernel_sum[slots] = np.bincount(
             row, weights=volume[k] * w, minlength=n).reshape(-1, nz)
         self.results.n_neighbours[slots] = np.bincount(
