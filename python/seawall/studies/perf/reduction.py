@@ -1,6 +1,8 @@
 """The reduction's throughput: the near-wall dump of a segment reduced by the reader before
 its speed-up (the reducer at git REDUCER_BASELINE, from its stored copy in
-studies/baselines/) and by today's, interleaved, best of a few."""
+studies/baselines/), by the reader and WallPressure before the C parser and the batched
+kernel sums (git READER_START, stored the same way), by today's and by today's numpy code
+alone (the C parts switched off), interleaved, best of a few."""
 
 from __future__ import annotations
 
@@ -9,6 +11,7 @@ import math
 import os
 import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -19,6 +22,8 @@ from seawall.run.rundir import PADDLE_DAT, RUN_JSON, WALL_DUMP, WALL_DUMP_FILES,
 
 # the reduce.py whose dump reader the speed-up replaced (the "before" of the reduction rate)
 REDUCER_BASELINE = "2ba0960"
+# the reader and WallPressure before the C parser and the batched kernel sums
+READER_START = "fd32173"
 LEAN_COLUMNS = ("id", "type", "x", "y", "c_rho")  # what the reduction reads (+ id)
 
 
@@ -45,6 +50,52 @@ def baseline_reducer(revision: str = REDUCER_BASELINE):
     module.free_surface = free_surface
     sys.modules[name] = module
     return module
+
+
+def start_reducer(revision: str = READER_START) -> SimpleNamespace:
+    """The text-dump reader and WallPressure at git `revision`, from their stored copy
+    studies/baselines/reader_<revision>.py.txt (imported as seawall._reader_<revision>), in
+    the interface of the baseline module (what the timings call)."""
+    name = f"seawall._reader_{revision}"
+    module = sys.modules.get(name)
+    if module is None:
+        path = Path(__file__).parents[1] / "baselines" / f"reader_{revision}.py.txt"
+        spec = importlib.util.spec_from_loader(name, loader=None)
+        module = importlib.util.module_from_spec(spec)
+        module.__package__ = "seawall"
+        sys.modules[name] = module
+        exec(compile(path.read_text(), str(path), "exec"), module.__dict__)  # noqa: S102
+    return SimpleNamespace(LammpsDump=module.LammpsDump, WallPressure=module.WallPressure,
+                           load_run_json=lambda run_dir: RunDir(run_dir).read_meta().raw)
+
+
+@contextmanager
+def numpy_only():
+    """Today's reader and WallPressure without their C parts (SEAWALL_DUMP_PARSER and
+    SEAWALL_WALL_SUMS = numpy): the fallback that gives the same numbers."""
+    from seawall.io import fastparse
+    from seawall.reduce import fastsums
+
+    saved = {m.ENV: os.environ.get(m.ENV) for m in (fastparse, fastsums)}
+    try:
+        for m in (fastparse, fastsums):
+            os.environ[m.ENV] = "numpy"
+            m.reset()
+        yield
+    finally:
+        for m in (fastparse, fastsums):
+            if saved[m.ENV] is None:
+                os.environ.pop(m.ENV, None)
+            else:
+                os.environ[m.ENV] = saved[m.ENV]
+            m.reset()
+
+
+def _numpy_only(job):
+    def run():
+        with numpy_only():
+            return job()
+    return run
 
 
 def current_reducer() -> SimpleNamespace:
@@ -122,12 +173,13 @@ def _link_reduce_dir(src_dir: Path, dest: Path, dump: Path | None = None) -> Pat
 def reduction_rates(run_dir: Path, *, repeats: int = 3, binary_dir: Path | None = None) -> dict:
     """Particle-frames/s of the near-wall dump of `run_dir` (which needs run.json): the reader
     before the speed-up and now, dump -> pressures and reduce_run (-> results.h5, without the
-    snapshot dump), interleaved, best of `repeats`; the same dump with the lean columns
-    (:data:`LEAN_COLUMNS`), reduce_run in 2 processes, and the analysis alone (frames parsed
-    beforehand: the bound for a dump format that costs nothing to parse). binary_dir: a run
-    of the same segment with output.wall_dump = "binary" (the same frames as dump.wall.bin),
-    timed the same way."""
-    now, before = current_reducer(), baseline_reducer()
+    snapshot dump), interleaved, best of `repeats`; dump -> pressures also with the reader and
+    WallPressure at READER_START (``pressures_start``) and with today's numpy code alone
+    (``pressures_numpy``); the same dump with the lean columns (:data:`LEAN_COLUMNS`),
+    reduce_run in 2 processes, and the analysis alone (frames parsed beforehand: the bound for
+    a dump format that costs nothing to parse). binary_dir: a run of the same segment with
+    output.wall_dump = "binary" (the same frames as dump.wall.bin), timed the same way."""
+    now, before, start = current_reducer(), baseline_reducer(), start_reducer()
     path = RunDir(run_dir).find_dump(WALL_DUMP)
     lean_dir = run_dir / "reduce_lean"
     lean_dir.mkdir(exist_ok=True)
@@ -141,6 +193,8 @@ def reduction_rates(run_dir: Path, *, repeats: int = 3, binary_dir: Path | None 
     jobs = {
         "pressures_before": lambda: _time_pressures(before, run_dir, path),
         "pressures_now": lambda: _time_pressures(now, run_dir, path),
+        "pressures_start": lambda: _time_pressures(start, run_dir, path),
+        "pressures_numpy": _numpy_only(lambda: _time_pressures(now, run_dir, path)),
         "pressures_lean": lambda: _time_pressures(now, lean_dir, lean),
         "reduce_run_before": lambda: _time_reduce_run(before, red_dir, red_dir / "b.h5"),
         "reduce_run_now": lambda: _time_reduce_run(now, red_dir, red_dir / "n.h5"),
@@ -169,6 +223,8 @@ def reduction_rates(run_dir: Path, *, repeats: int = 3, binary_dir: Path | None 
     out["speedup_pressures"] = best["pressures_before"][0] / best["pressures_now"][0]
     out["speedup_reduce_run"] = best["reduce_run_before"][0] / best["reduce_run_now"][0]
     out["speedup_pressures_cpu"] = best["pressures_before"][1] / best["pressures_now"][1]
+    out["speedup_pressures_start"] = best["pressures_start"][0] / best["pressures_now"][0]
+    out["speedup_pressures_start_cpu"] = best["pressures_start"][1] / best["pressures_now"][1]
     return out
 
 
@@ -178,7 +234,9 @@ def _time_analysis(module, run_dir: Path, path: Path) -> tuple[float, float]:
     wp = _wall_pressure(module, run_dir, reader)  # sets the columns
     frames = list(reader)
     reader._iter_frames = lambda indices: (frames[k] for k in indices)
+    if hasattr(reader, "iter_batches"):  # today's: the batches of all frames, parsed
+        batches = list(reader.iter_batches(np.arange(reader.n_frames)))
+        reader.iter_batches = lambda indices: iter(batches)
     t0, c0 = time.perf_counter(), time.process_time()
     wp.run()
     return time.perf_counter() - t0, time.process_time() - c0
-
