@@ -109,6 +109,13 @@ class WallPressure(AnalysisBase):
     y_wall_toe : moment arm origin [m] (default: the lowest probe).
     fluid_type : LAMMPS atom type of the fluid (1); other types in the dump are ignored.
         None reads no type column (trust the dump to hold fluid only; ~10% faster).
+    wall_type : LAMMPS atom type of wall particles that carry the fluid's pressure (the Adami
+        layers of walls.treatment lj+adami, type 4), or None (LJ walls: no such particles).
+        Their pressure joins the Shepard sum, which then interpolates the pressure on the
+        face from both sides; a probe is wet where the fluid fills at least wet_threshold of
+        the part of its support the wall does not (kernel_sum >= wet_threshold
+        (1 - wall_kernel_sum)), so a probe at the bed-wall corner, whose support the bed
+        and the wall fill by three quarters, is wet under water.
     flush_atoms : near-wall particles gathered before one vectorised evaluation (memory).
     """
 
@@ -123,7 +130,8 @@ class WallPressure(AnalysisBase):
     def _get_aggregator(self):
         stack = {name: ResultsGroup.ndarray_hstack for name in ("step", "n_particles")}
         stack.update({name: ResultsGroup.ndarray_vstack
-                      for name in ("kernel_sum", "n_neighbours", "sum_pvw")})
+                      for name in ("kernel_sum", "n_neighbours", "sum_pvw",
+                                   "wall_kernel_sum", "wall_sum_pvw")})
         return ResultsGroup(lookup=stack)
 
     def _compute(self, indexed_frames, verbose=None, *, progressbar_kwargs=None):
@@ -159,8 +167,8 @@ class WallPressure(AnalysisBase):
 
     def __init__(self, dump, x_wall, probe_y, *, rho0, c0, h, mass, dt, gamma=7.0,
                  kernel="lucy", alpha_cut=2.0, g=STANDARD_GRAVITY, wet_threshold=0.2,
-                 y_swl=None, y_wall_toe=None, fluid_type=FLUID, flush_atoms=200_000,
-                 verbose=False):
+                 y_swl=None, y_wall_toe=None, fluid_type=FLUID, wall_type=None,
+                 flush_atoms=200_000, verbose=False):
         self.flush_atoms = int(flush_atoms)
         self.x_wall = finite("x_wall", x_wall, "m")
         probe_y = np.asarray(probe_y, dtype=float)
@@ -209,6 +217,11 @@ class WallPressure(AnalysisBase):
             raise ValueError(f"fluid_type must be a positive LAMMPS atom type or None, "
                              f"got {fluid_type!r}")
         self.fluid_type = fluid_type
+        if wall_type is not None and (fluid_type is None or wall_type == fluid_type or not
+                                      isinstance(wall_type, (int, np.integer)) or wall_type < 1):
+            raise ValueError(f"wall_type must be a LAMMPS atom type other than fluid_type "
+                             f"(and needs fluid_type), or None; got {wall_type!r}")
+        self.wall_type = wall_type
 
         self._universe = None
         columns = ("x", "y", "c_rho") if fluid_type is None else ("type", "x", "y", "c_rho")
@@ -260,6 +273,8 @@ class WallPressure(AnalysisBase):
         r.kernel_sum = np.zeros((nf, nz))
         r.n_neighbours = np.zeros((nf, nz), dtype=np.int64)
         r.sum_pvw = np.zeros((nf, nz))  # sum p V W [Pa], consumed by _conclude
+        r.wall_kernel_sum = np.zeros((nf, nz))  # the same over the wall particles
+        r.wall_sum_pvw = np.zeros((nf, nz))
         self._pending, self._pending_atoms = [], 0
 
     def _single_frame(self):
@@ -294,46 +309,73 @@ class WallPressure(AnalysisBase):
         frame after frame; cols = the table's columns of type (None: fluid only), x, y and
         c_rho. With the C loops (seawall.reduce.fastsums, Lucy kernel) the selection and the
         pair sums are theirs, the pressures numpy's; otherwise all numpy: the same numbers."""
-        nz, R = self.probe_y.size, self.support
-        itype, ix, iy, irho = cols
         fast = self.kernel == "lucy" and fastsums.available()
-        if fast:
-            table = np.ascontiguousarray(table, dtype=np.float64)
-            n_particles, bad_row, slot, x, y, rho = fastsums.wall_select(
-                sizes, table, itype=itype, ix=ix, iy=iy, irho=irho,
-                fluid_type=0.0 if self.fluid_type is None else float(self.fluid_type),
-                x_wall=self.x_wall, support=R)
-            self.results.n_particles[slots] = n_particles
-            first = (None if bad_row is None
-                     else int(np.searchsorted(np.cumsum(sizes), bad_row, "right")))
-        else:
-            slot = np.repeat(np.arange(len(slots)), sizes)
-            x, y, rho = table[:, ix], table[:, iy], table[:, irho]
-            if itype is not None:
-                fluid = table[:, itype] == self.fluid_type
-                slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
-            self.results.n_particles[slots] = np.bincount(slot, minlength=len(slots))
-            bad = ~(rho > 0)
-            first = slot[np.argmax(bad)] if bad.any() else None
+        select = self._select_c if fast else self._select_numpy
+        n_particles, first, fluid, wall = select(sizes, table, cols)
         if first is not None:
             raise DumpCorruptError(getattr(self._trajectory, "filename", "dump"),
                                    int(frames[first]), "non-positive or NaN density in c_rho",
                                    step=int(self.results.step[slots[first]]))
-        if not fast:
-            near = np.abs(x - self.x_wall) < R
-            slot, x, y, rho = slot[near], x[near], y[near], rho[near]
+        r = self.results
+        r.n_particles[slots] = n_particles
+        if wall is not None:
+            self._sums(fast, slots, *wall, r.wall_kernel_sum, r.wall_sum_pvw)
+        self._sums(fast, slots, *fluid, r.kernel_sum, r.sum_pvw, r.n_neighbours)
+
+    def _select_numpy(self, sizes, table, cols):
+        """(fluid count per frame, the frame of the first atom of any type with a density not
+        > 0 or None, (slot, x, y, rho) of the fluid near the wall, the same of the wall
+        particles or None); slot = the frame of each atom among the batch's."""
+        itype, ix, iy, irho = cols
+        slot = np.repeat(np.arange(len(sizes)), sizes)
+        x, y, rho = table[:, ix], table[:, iy], table[:, irho]
+        bad = ~(rho > 0)
+        if bad.any():
+            return None, int(slot[np.argmax(bad)]), None, None
+        wall = None
+        if itype is not None:
+            kind = table[:, itype]
+            if self.wall_type is not None:
+                w = kind == self.wall_type
+                wall = self._near(slot[w], x[w], y[w], rho[w])
+            fluid = kind == self.fluid_type
+            slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
+        return (np.bincount(slot, minlength=len(sizes)), None, self._near(slot, x, y, rho),
+                wall)
+
+    def _near(self, slot, x, y, rho):
+        near = np.abs(x - self.x_wall) < self.support
+        return slot[near], x[near], y[near], rho[near]
+
+    def _select_c(self, sizes, table, cols):
+        """_select_numpy in one C pass over the table (seawall.reduce.fastsums.wall_select)."""
+        itype, ix, iy, irho = cols
+        table = np.ascontiguousarray(table, dtype=np.float64)
+        n_particles, bad_row, fluid, wall = fastsums.wall_select(
+            sizes, table, itype=itype, ix=ix, iy=iy, irho=irho,
+            fluid_type=0.0 if self.fluid_type is None else float(self.fluid_type),
+            wall_type=None if self.wall_type is None else float(self.wall_type),
+            x_wall=self.x_wall, support=self.support)
+        if bad_row is not None:  # the frame whose rows hold it
+            return None, int(np.searchsorted(np.cumsum(sizes), bad_row, "right")), None, None
+        return n_particles, None, fluid, wall
+
+    def _sums(self, fast, slots, slot, x, y, rho, kernel_sum, sum_pvw, n_neighbours=None):
+        """sum V W and sum p V W (and the neighbour count) of these particles (near the wall,
+        slot = their frame among `slots`) at every probe, into the rows `slots` of the result
+        arrays; fast: the pair loop in C (the same operations in the same order)."""
+        nz, R = self.probe_y.size, self.support
         volume = self.mass / rho  # per particle, then gathered per pair
         p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
-        if fast:  # the pair loop below in C: the same operations in the same order
-            ks = np.zeros((len(slots), nz))
-            nn = np.zeros((len(slots), nz), dtype=np.int64)
-            pvw = np.zeros((len(slots), nz))
+        if fast:
+            ks, pvw = np.zeros((len(slots), nz)), np.zeros((len(slots), nz))
+            nn = None if n_neighbours is None else np.zeros((len(slots), nz), dtype=np.int64)
             fastsums.wall_sums_lucy(slot, x, y, volume, p_volume, self.probe_y,
                                     x_wall=self.x_wall, support=R, norm=lucy_norm(R, 2),
                                     kernel_sum=ks, n_neighbours=nn, sum_pvw=pvw)
-            self.results.kernel_sum[slots] = ks
-            self.results.n_neighbours[slots] = nn
-            self.results.sum_pvw[slots] = pvw
+            kernel_sum[slots], sum_pvw[slots] = ks, pvw
+            if n_neighbours is not None:
+                n_neighbours[slots] = nn
             return
         # Each particle reaches the probes within the chord |y_j - y_k| < c_k of the support
         # circle, c_k = sqrt(R^2 - (x_wall - x_k)^2); probe_y is sorted, so two
@@ -354,26 +396,26 @@ class WallPressure(AnalysisBase):
         w = kernel_w(self.kernel, r, self.h, 2)  # 0 outside the support
         row = slot[k] * nz + j  # (frame slot, probe) of each pair
         n = len(slots) * nz
-        self.results.kernel_sum[slots] = np.bincount(
-            row, weights=volume[k] * w, minlength=n).reshape(-1, nz)
-        self.results.n_neighbours[slots] = np.bincount(
-            row[r < R], minlength=n).reshape(-1, nz)
-        self.results.sum_pvw[slots] = np.bincount(
-            row, weights=p_volume[k] * w, minlength=n).reshape(-1, nz)
+        kernel_sum[slots] = np.bincount(row, weights=volume[k] * w, minlength=n).reshape(-1, nz)
+        if n_neighbours is not None:
+            n_neighbours[slots] = np.bincount(row[r < R], minlength=n).reshape(-1, nz)
+        sum_pvw[slots] = np.bincount(row, weights=p_volume[k] * w, minlength=n).reshape(-1, nz)
 
     # -- conclusion ----------------------------------------------------------------------
     def _conclude(self):
         if getattr(self, "_pending", None):
             self._flush()
         r = self.results
-        sum_pvw = r.pop("sum_pvw")
+        sum_pvw, wall_pvw = r.pop("sum_pvw"), r.pop("wall_sum_pvw")
         y = self.probe_y
         r.z = y.copy()
         r.time = r.step * self.dt
-        ks = r.kernel_sum
-        r.valid = (ks >= self.wet_threshold) & (r.n_neighbours > 0)
+        ks, wks = r.kernel_sum, r.wall_kernel_sum
+        r.valid = (ks >= self.wet_threshold * (1.0 - wks)) & (r.n_neighbours > 0)
+        total = ks + wks
         with np.errstate(invalid="ignore", divide="ignore"):
-            shep = np.where(r.valid, sum_pvw / np.where(ks > 0, ks, 1.0), np.nan)
+            shep = np.where(r.valid, (sum_pvw + wall_pvw) / np.where(total > 0, total, 1.0),
+                            np.nan)
         alpha = np.where(r.valid, self.alpha_cut * sum_pvw, np.nan)
         r.pressure_shepard = shep
         r.pressure_alpha = alpha
@@ -400,7 +442,7 @@ class WallPressure(AnalysisBase):
             "kernel": self.kernel, "alpha_cut": self.alpha_cut, "g": self.g,
             "wet_threshold": self.wet_threshold, "y_swl": self.y_swl,
             "y_wall_toe": self.y_wall_toe,
-            "fluid_type": self.fluid_type, "dx": self.dx,
+            "fluid_type": self.fluid_type, "wall_type": self.wall_type, "dx": self.dx,
             "still_water_kernel_sum": self.still_water_kernel_sum,
         }
         r.warnings = list(getattr(self._trajectory, "warnings", []))
