@@ -217,11 +217,14 @@ def reduction_rates(run_dir: Path, *, repeats: int = 3, binary_dir: Path | None 
         jobs["pressures_binary"] = lambda: _time_pressures(now, binary_dir, bin_path)
         jobs["reduce_run_binary"] = lambda: _time_reduce_run(now, bin_red, bin_red / "n.h5")
     best = {k: (math.inf, math.inf) for k in jobs}
+    every = {k: [] for k in jobs}
     for _ in range(repeats):  # interleaved: a burst of other work hits every variant alike
         for k, job in jobs.items():
             wall, cpu = job()
             best[k] = (min(best[k][0], wall), min(best[k][1], cpu))
+            every[k].append(wall)
     out = {"particle_frames": pf, "frames": frames, "atoms_per_frame": pf / max(frames, 1)}
+    out.update({f"{k}_all_s": v for k, v in every.items()})
     out.update({f"{k}_s": v[0] for k, v in best.items()})
     out.update({f"{k}_rate": pf / v[0] for k, v in best.items()})
     # per CPU second of this process (the 2-process run's workers are not counted: omitted)
