@@ -51,8 +51,10 @@ from MDAnalysis.analysis.results import ResultsGroup
 
 from seawall.io.dump import DumpCorruptError, LammpsDump
 from seawall.io.results import wall_units
-from seawall.model.kernels import KERNEL_NAMES, check_kernel_name, kernel_w, support_radius
+from seawall.model.kernels import (KERNEL_NAMES, check_kernel_name, kernel_w, lucy_norm,
+                                   support_radius)
 from seawall.model.physics import STANDARD_GRAVITY, tait_pressure
+from seawall.reduce import fastsums
 from seawall.reduce.checks import finite, positive
 from seawall.scene.geometry import FLUID
 
@@ -133,8 +135,34 @@ class WallPressure(AnalysisBase):
         return ResultsGroup(lookup=stack)
 
     def _compute(self, indexed_frames, verbose=None, *, progressbar_kwargs=None):
+        if self._universe is None and isinstance(self._trajectory, LammpsDump) and not verbose:
+            return self._compute_batches(indexed_frames)
         super()._compute(indexed_frames, verbose=verbose, progressbar_kwargs=progressbar_kwargs)
         self._flush()  # the frames still pending when this part of the trajectory ends
+        return self
+
+    def _compute_batches(self, indexed_frames):
+        """AnalysisBase._compute for a LammpsDump without a progress bar: the frames in the
+        reader's batches (LammpsDump.iter_batches), each batch's kernel sums at once, with no
+        per-frame Python; the same results as the frame-by-frame loop, which a Universe or
+        verbose=True takes (its frames gathered into the same sums by _flush)."""
+        frames = np.asarray(indexed_frames[:, 1], dtype=np.int64)
+        self._prepare_sliced_trajectory(slicer=frames)
+        self._prepare()
+        if len(frames) == 0:
+            return self
+        traj = self._trajectory
+        steps = traj.steps[frames]
+        self.frames[:] = frames
+        self.times[:] = steps * traj.dt
+        self.results.step[:] = steps
+        columns = traj.columns
+        cols = (None if self.fluid_type is None else columns.index("type"),
+                columns.index("x"), columns.index("y"), columns.index("c_rho"))
+        pos = 0
+        for batch, counts, table in traj.iter_batches(frames):
+            self._accumulate(np.arange(pos, pos + len(batch)), batch, counts, table, cols)
+            pos += len(batch)
         return self
 
     def __init__(self, dump, x_wall, probe_y, *, rho0, c0, h, mass, dt, gamma=7.0,
@@ -268,36 +296,87 @@ class WallPressure(AnalysisBase):
         if not self._pending:
             return
         pending, self._pending, self._pending_atoms = self._pending, [], 0
-        slots = np.array([f[0] for f in pending])
-        sizes = np.array([f[3].size for f in pending])
-        slot = np.repeat(np.arange(len(pending)), sizes)
-        x = np.concatenate([f[3] for f in pending])
-        y = np.concatenate([f[4] for f in pending])
-        rho = np.concatenate([f[5] for f in pending])
+        columns = [np.concatenate([f[k] for f in pending]) for k in (3, 4, 5)]
+        if self.fluid_type is not None:
+            columns.insert(0, np.concatenate([f[2] for f in pending]))
+        cols = (None, 0, 1, 2) if self.fluid_type is None else (0, 1, 2, 3)
+        self._accumulate(np.array([f[0] for f in pending]), np.array([f[1] for f in pending]),
+                         np.array([f[3].size for f in pending]), np.column_stack(columns), cols)
+
+    def _accumulate(self, slots, frames, sizes, table, cols):
+        """Kernel sums at all probes for the frames of result rows `slots` (their indices in
+        the file `frames`), whose atoms are the rows of `table`, `sizes` of them per frame,
+        frame after frame; cols = the table's columns of type (None: fluid only), x, y and
+        c_rho. With the C loops (seawall.reduce.fastsums, Lucy kernel) the selection and the
+        pair sums are theirs, the pressures numpy's; otherwise all numpy: the same numbers."""
+        fast = self.kernel == "lucy" and fastsums.available()
+        select = self._select_c if fast else self._select_numpy
+        n_particles, first, fluid, wall = select(sizes, table, cols)
+        if first is not None:
+            raise DumpCorruptError(getattr(self._trajectory, "filename", "dump"),
+                                   int(frames[first]), "non-positive or NaN density in c_rho",
+                                   step=int(self.results.step[slots[first]]))
+        r = self.results
+        r.n_particles[slots] = n_particles
+        if wall is not None:
+            self._sums(fast, slots, *wall, r.wall_kernel_sum, r.wall_sum_pvw)
+        self._sums(fast, slots, *fluid, r.kernel_sum, r.sum_pvw, r.n_neighbours)
+
+    def _select_numpy(self, sizes, table, cols):
+        """(fluid count per frame, the frame of the first atom of any type with a density not
+        > 0 or None, (slot, x, y, rho) of the fluid near the wall, the same of the wall
+        particles or None); slot = the frame of each atom among the batch's."""
+        itype, ix, iy, irho = cols
+        slot = np.repeat(np.arange(len(sizes)), sizes)
+        x, y, rho = table[:, ix], table[:, iy], table[:, irho]
         bad = ~(rho > 0)
         if bad.any():
-            first = pending[slot[np.argmax(bad)]]
-            raise DumpCorruptError(getattr(self._trajectory, "filename", "dump"), first[1],
-                                   "non-positive or NaN density in c_rho",
-                                   step=int(self.results.step[first[0]]))
-        if self.fluid_type is not None:
-            kind = np.concatenate([f[2] for f in pending])
+            return None, int(slot[np.argmax(bad)]), None, None
+        wall = None
+        if itype is not None:
+            kind = table[:, itype]
             if self.wall_type is not None:
-                wall = kind == self.wall_type
-                self._sums(pending, slots, slot[wall], x[wall], y[wall], rho[wall],
-                           self.results.wall_kernel_sum, self.results.wall_sum_pvw)
+                w = kind == self.wall_type
+                wall = self._near(slot[w], x[w], y[w], rho[w])
             fluid = kind == self.fluid_type
             slot, x, y, rho = slot[fluid], x[fluid], y[fluid], rho[fluid]
-        self.results.n_particles[slots] = np.bincount(slot, minlength=len(pending))
-        self._sums(pending, slots, slot, x, y, rho, self.results.kernel_sum,
-                   self.results.sum_pvw, self.results.n_neighbours)
+        return (np.bincount(slot, minlength=len(sizes)), None, self._near(slot, x, y, rho),
+                wall)
 
-    def _sums(self, pending, slots, slot, x, y, rho, kernel_sum, sum_pvw, n_neighbours=None):
-        """sum V W and sum p V W (and the neighbour count) of these particles at every probe,
-        into the rows `slots` of the result arrays."""
+    def _near(self, slot, x, y, rho):
+        near = np.abs(x - self.x_wall) < self.support
+        return slot[near], x[near], y[near], rho[near]
+
+    def _select_c(self, sizes, table, cols):
+        """_select_numpy in one C pass over the table (seawall.reduce.fastsums.wall_select)."""
+        itype, ix, iy, irho = cols
+        table = np.ascontiguousarray(table, dtype=np.float64)
+        n_particles, bad_row, fluid, wall = fastsums.wall_select(
+            sizes, table, itype=itype, ix=ix, iy=iy, irho=irho,
+            fluid_type=0.0 if self.fluid_type is None else float(self.fluid_type),
+            wall_type=None if self.wall_type is None else float(self.wall_type),
+            x_wall=self.x_wall, support=self.support)
+        if bad_row is not None:  # the frame whose rows hold it
+            return None, int(np.searchsorted(np.cumsum(sizes), bad_row, "right")), None, None
+        return n_particles, None, fluid, wall
+
+    def _sums(self, fast, slots, slot, x, y, rho, kernel_sum, sum_pvw, n_neighbours=None):
+        """sum V W and sum p V W (and the neighbour count) of these particles (near the wall,
+        slot = their frame among `slots`) at every probe, into the rows `slots` of the result
+        arrays; fast: the pair loop in C (the same operations in the same order)."""
         nz, R = self.probe_y.size, self.support
-        near = np.abs(x - self.x_wall) < R
-        slot, x, y, rho = slot[near], x[near], y[near], rho[near]
+        volume = self.mass / rho  # per particle, then gathered per pair
+        p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
+        if fast:
+            ks, pvw = np.zeros((len(slots), nz)), np.zeros((len(slots), nz))
+            nn = None if n_neighbours is None else np.zeros((len(slots), nz), dtype=np.int64)
+            fastsums.wall_sums_lucy(slot, x, y, volume, p_volume, self.probe_y,
+                                    x_wall=self.x_wall, support=R, norm=lucy_norm(R, 2),
+                                    kernel_sum=ks, n_neighbours=nn, sum_pvw=pvw)
+            kernel_sum[slots], sum_pvw[slots] = ks, pvw
+            if n_neighbours is not None:
+                n_neighbours[slots] = nn
+            return
         # Each particle reaches the probes within the chord |y_j - y_k| < c_k of the support
         # circle, c_k = sqrt(R^2 - (x_wall - x_k)^2); probe_y is sorted, so two
         # searchsorted calls give every particle's probe range, with no sort of particles.
@@ -315,10 +394,8 @@ class WallPressure(AnalysisBase):
         ddx = ddx[k]
         r = np.sqrt(ddx * ddx + ddy * ddy)
         w = kernel_w(self.kernel, r, self.h, 2)  # 0 outside the support
-        volume = self.mass / rho  # per particle, then gathered per pair
-        p_volume = tait_pressure(rho, self.rho0, self.c0, self.gamma) * volume
         row = slot[k] * nz + j  # (frame slot, probe) of each pair
-        n = len(pending) * nz
+        n = len(slots) * nz
         kernel_sum[slots] = np.bincount(row, weights=volume[k] * w, minlength=n).reshape(-1, nz)
         if n_neighbours is not None:
             n_neighbours[slots] = np.bincount(row[r < R], minlength=n).reshape(-1, nz)
