@@ -18,22 +18,21 @@ byte offset.
 
 from __future__ import annotations
 
-import gzip
-import io
 import logging
 import math
-import re
 import struct
 from pathlib import Path
 
 import numpy as np
 
-from seawall.errors import DamagedFile
-from seawall.io import fastparse
+from seawall.io.dump_batches import BatchTables
+from seawall.io.dump_format import (_KEY, DumpCorruptError, _is_binary_dump, _open_binary,
+                                    _parse_binary_header, _parse_header, _read)
+
+__all__ = ["DumpCorruptError", "DumpFrame", "LammpsDump"]
 
 log = logging.getLogger(__name__)
 
-_KEY = b"ITEM: TIMESTEP"
 _CHUNK = 1 << 24
 
 
@@ -67,211 +66,6 @@ class DumpFrame:
         return f"<DumpFrame {self.frame} step={self.step} n_atoms={self.n_atoms}>"
 
 
-def _open_binary(path: Path):
-    with open(path, "rb") as fh:
-        magic = fh.read(2)
-    if magic == b"\x1f\x8b":
-        return gzip.open(path, "rb")
-    return open(path, "rb")
-
-
-def _read(fh, n: int) -> bytes:
-    """fh.read(n), but keep what a cut-off gzip stream yields before it ends (EOFError)."""
-    parts, left = [], n
-    read1 = getattr(fh, "read1", fh.read)  # read() would drop the bytes before the error
-    while left > 0:
-        try:
-            part = read1(left)
-        except EOFError:  # "Compressed file ended before the end-of-stream marker"
-            break
-        if not part:
-            break
-        parts.append(part)
-        left -= len(part)
-    return b"".join(parts)
-
-
-_HEADER = re.compile(rb"ITEM: TIMESTEP\n(\d+)\nITEM: NUMBER OF ATOMS\n(\d+)\n"
-                     rb"ITEM: BOX BOUNDS[^\n]*\n([^\n]*)\n([^\n]*)\n([^\n]*)\n"
-                     rb"ITEM: ATOMS ([^\n]*)\n")
-_COLUMNS_CACHE: dict = {}
-# box lines -> (lo, hi): a fixed box repeats the same three lines in every frame, and parsing
-# them was a third of the index time; bounded, for shrink-wrapped boxes that change every frame
-_BOX_CACHE: dict = {}
-_BOX_CACHE_SIZE = 4096
-
-
-def _parse_box(lines) -> tuple:
-    box = _BOX_CACHE.get(lines)
-    if box is None:
-        lo, hi = [], []
-        for line in lines:
-            fields = line.split()
-            lo.append(float(fields[0]))
-            hi.append(float(fields[1]))
-        if len(_BOX_CACHE) >= _BOX_CACHE_SIZE:
-            _BOX_CACHE.clear()
-        box = _BOX_CACHE[lines] = (tuple(lo), tuple(hi))
-    return box
-
-
-# LAMMPS binary dumps (``dump custom`` to a file ending in .bin): every frame starts with
-# the magic string (int64 -10, "DUMPCUSTOM"), endian (int 1) and format revision (int 2),
-# then ntimestep, natoms (int64), triclinic, 6 boundary flags (int), the box (6 doubles, 9
-# with the tilt factors), nfield (int), the unit style (int length + chars), a time flag
-# (char, + double), the column names (int length + chars) and the number of chunks (int);
-# each chunk is an int count and that many doubles, nfield per atom (one chunk per rank).
-_BIN_MAGIC = struct.pack("<q", -10) + b"DUMPCUSTOM"
-_BIN_REVISION = 2
-
-
-def _is_binary_dump(path: Path) -> bool:
-    with open(path, "rb") as fh:
-        return fh.read(len(_BIN_MAGIC)) == _BIN_MAGIC
-
-
-def _parse_binary_header(buf, pos: int, size: int):
-    """(step, natoms, lo, hi, columns, nfield, nchunk, end) of the binary frame header at
-    `pos`, None if the file ends inside it; ValueError if it is not a frame header."""
-    def take(fmt, at):
-        n = struct.calcsize(fmt)
-        if at + n > size:
-            raise EOFError
-        return struct.unpack_from(fmt, buf, at), at + n
-
-    try:
-        if pos + len(_BIN_MAGIC) > size:
-            raise EOFError
-        if buf[pos:pos + len(_BIN_MAGIC)] != _BIN_MAGIC:
-            raise ValueError("no binary frame header (magic string) here")
-        (endian, revision, step, natoms, triclinic), at = take("<iiqqi", pos + len(_BIN_MAGIC))
-        if endian != 1 or revision != _BIN_REVISION:
-            raise ValueError(f"endian flag {endian} / format revision {revision} (this reader: "
-                             f"little-endian, revision {_BIN_REVISION})")
-        if natoms < 0 or triclinic not in (0, 1):
-            raise ValueError(f"natoms = {natoms}, triclinic = {triclinic}")
-        at += 6 * 4  # boundary flags
-        box, at = take("<9d" if triclinic else "<6d", at)
-        (nfield, ulen), at = take("<ii", at)
-        if nfield < 1 or not 0 <= ulen < 256:
-            raise ValueError(f"nfield = {nfield}, unit-style length {ulen}")
-        at += ulen
-        (tflag,), at = take("<b", at)
-        if tflag:
-            at += 8
-        (clen,), at = take("<i", at)
-        if not 0 < clen < 1 << 16:
-            raise ValueError(f"column-names length {clen}")
-        if at + clen > size:
-            raise EOFError
-        columns = tuple(bytes(buf[at:at + clen]).decode("ascii").split())
-        at += clen
-        (nchunk,), at = take("<i", at)
-    except EOFError:
-        return None
-    except (struct.error, UnicodeDecodeError) as exc:
-        raise ValueError(str(exc)) from None
-    if len(columns) != nfield or nchunk < 0:
-        raise ValueError(f"{len(columns)} column names for nfield = {nfield}, {nchunk} chunks")
-    lo, hi = (box[0], box[2], box[4]), (box[1], box[3], box[5])
-    return step, natoms, lo, hi, columns, nfield, nchunk, at
-
-
-def _parse_header(buf: bytes, start: int):
-    """Parse the frame header at buf[start:].  None if buf ends inside it.
-
-    The usual 9-line header is matched by one regular expression; anything else (or a
-    header cut by the end of the buffer) goes through the line-by-line parser.
-    """
-    m = _HEADER.match(buf, start)
-    if m is not None:
-        try:
-            step, n_atoms, b1, b2, b3, names = m.groups()
-            lo, hi = _parse_box((b1, b2, b3))
-            cols = _COLUMNS_CACHE.get(names)
-            if cols is None:
-                cols = _COLUMNS_CACHE.setdefault(
-                    names, tuple(c.decode() for c in names.split()))
-            return int(step), int(n_atoms), lo, hi, cols, m.end()
-        except (ValueError, IndexError):
-            pass  # let the general parser say what is wrong
-    return _parse_header_lines(buf, start)
-
-
-def _parse_header_lines(buf: bytes, start: int):
-    """Line-by-line header parser (any ITEM order); None if buf ends inside the header.
-
-    Returns (step, n_atoms, lo[3], hi[3], columns, end) with end the offset of the first atom
-    line.  Raises ValueError for a complete but malformed header.
-    """
-    lines = []
-    p = start
-    while True:
-        q = buf.find(b"\n", p)
-        if q < 0:
-            return None
-        line = buf[p:q].strip()
-        lines.append(line)
-        p = q + 1
-        if line.startswith(b"ITEM: ATOMS"):
-            break
-        if len(lines) > 16:
-            raise ValueError("no 'ITEM: ATOMS' line within 16 lines of 'ITEM: TIMESTEP'")
-    step = n_atoms = columns = None
-    lo, hi = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
-    i = 0
-    while i < len(lines):
-        item = lines[i]
-        if item == b"ITEM: TIMESTEP":
-            step = int(lines[i + 1])
-            i += 2
-        elif item == b"ITEM: NUMBER OF ATOMS":
-            n_atoms = int(lines[i + 1])
-            i += 2
-        elif item.startswith(b"ITEM: BOX BOUNDS"):
-            for d in range(3):
-                fields = lines[i + 1 + d].split()
-                lo[d], hi[d] = float(fields[0]), float(fields[1])
-            i += 4
-        elif item.startswith(b"ITEM: ATOMS"):
-            columns = tuple(c.decode() for c in item.split()[2:])
-            i += 1
-        else:
-            raise ValueError(f"unexpected header line {item[:60]!r}")
-    if step is None or n_atoms is None or columns is None or n_atoms < 0:
-        raise ValueError("header lacks TIMESTEP, NUMBER OF ATOMS or ATOMS")
-    return step, n_atoms, lo, hi, columns, p
-
-
-class DumpCorruptError(DamagedFile):
-    """A damaged dump frame before the last one (the last one cut short is only *truncated*).
-
-    ``filename``, ``frame`` (index in the file), ``step`` (None if its header is unreadable),
-    ``byte`` (offset of the frame in the file, decompressed for gzip; None if unknown) and
-    ``reason`` say where and what; :func:`reduce_run` sets ``results_path`` when it saved the
-    frames before this one.
-    """
-
-    def __init__(self, filename, frame: int, reason: str, *, step=None, byte=None):
-        self.filename = Path(filename)
-        self.frame, self.step, self.byte, self.reason = int(frame), step, byte, reason
-        self.results_path = None
-        where = ", ".join(p for p in (None if step is None else f"step {step}",
-                                      None if byte is None else f"byte {byte}") if p)
-        super().__init__(f"{self.filename}: frame {self.frame}{f' ({where})' if where else ''} "
-                         f"is corrupt: {reason}")
-
-    def __reduce__(self):  # picklable across the multiprocessing backend
-        return (_corrupt_error, (str(self.filename), self.frame, self.reason, self.step,
-                                 self.byte, self.results_path))
-
-
-def _corrupt_error(filename, frame, reason, step, byte, results_path):
-    err = DumpCorruptError(filename, frame, reason, step=step, byte=byte)
-    err.results_path = results_path
-    return err
-
-
 class _DumpSlice:
     """The frames trajectory[sel] of a :class:`LammpsDump`: sized, lazily iterable."""
 
@@ -286,7 +80,7 @@ class _DumpSlice:
         return self._reader._iter_frames(self._indices)
 
 
-class LammpsDump:
+class LammpsDump(BatchTables):
     """Reader of a LAMMPS text dump (plain or gzip) or binary dump (``dump custom`` to a .bin
     file; detected by its magic string) with a varying number of atoms per frame.
 
@@ -664,131 +458,3 @@ class LammpsDump:
             yield batch, counts[pos:stop], self._batch_table([int(f) for f in batch])
             pos = stop
 
-    def _runs(self, batch, starts, ends):
-        """(raw bytes, first, last + 1) per run of consecutive frames of `batch`, each read
-        at once from starts[first] to ends[last]."""
-        fh = self._file()
-        runs = []
-        k = 0
-        while k < len(batch):
-            m = k
-            while m + 1 < len(batch) and batch[m + 1] == batch[m] + 1:
-                m += 1
-            fh.seek(starts[k])
-            runs.append((_read(fh, ends[m] - starts[k]), k, m + 1))
-            k = m + 1
-        return runs
-
-    def _batch_table_binary(self, batch):
-        usecols, nfield = list(self._usecols), len(self.file_columns)
-        starts, ends = self._offsets[batch].tolist(), self._ends[batch].tolist()
-        tables = []
-        for raw, k, m in self._runs(batch, starts, ends):
-            for f in batch[k:m]:
-                n = int(self.n_atoms[f])
-                parts = [np.frombuffer(raw, dtype="<f8", count=c, offset=o - starts[k])
-                         for o, c in self._chunks[f]]
-                flat = parts[0] if len(parts) == 1 else np.concatenate(parts or [np.empty(0)])
-                tables.append(flat.reshape(n, nfield)[:, usecols])
-        if len(tables) == 1:
-            return tables[0]  # (a copy: writeable, its own memory)
-        return np.concatenate(tables) if tables else np.empty((0, len(usecols)))
-
-    def _batch_table(self, batch):
-        """The selected columns of the atoms of the frames `batch` (a list of ints)."""
-        if self.binary:
-            return self._batch_table_binary(batch)
-        starts, ends = self._atoms_offsets[batch].tolist(), self._ends[batch].tolist()
-        counts = self.n_atoms[batch].tolist()
-        runs = self._runs(batch, starts, ends)
-        total = sum(counts)
-        ncols = len(self.columns)
-        if total == 0 or ncols == 0:
-            return np.empty((total, ncols))
-        table = self._parse_fast(runs, starts, ends, counts, total)
-        if table is None:
-            table = self._parse_blocks(runs, batch, starts, ends, counts)
-        return table
-
-    def _parse_fast(self, runs, starts, ends, counts, total):
-        """The batch's table from the C parser (seawall.io.fastparse): the same doubles as
-        loadtxt; None if it is not built or a line is not one it takes (then loadtxt)."""
-        if not fastparse.available():
-            return None
-        colmap = fastparse.column_map(len(self.file_columns), self._usecols)
-        if colmap is None:
-            return None
-        table = np.empty((total, len(self.columns)))
-        row = 0
-        for raw, k, m in runs:
-            base = starts[k]
-            n = sum(counts[k:m])
-            if not fastparse.parse_frames(raw, [s - base for s in starts[k:m]],
-                                          [e - base for e in ends[k:m]], counts[k:m],
-                                          len(self.file_columns), colmap, table[row:row + n]):
-                return None
-            row += n
-        return table
-
-    def _parse_blocks(self, runs, batch, starts, ends, counts):
-        """The batch's table from numpy.loadtxt: every frame's atom lines counted against its
-        header (DumpCorruptError if they differ or a line does not parse)."""
-        blocks = []
-        for raw, k, m in runs:
-            base = starts[k]
-            for n in range(k, m):
-                block = raw[starts[n] - base:ends[n] - base]
-                if not self._lines_checked:  # (the stop-mode index has counted them)
-                    n_lines = block.count(b"\n")
-                    if n_lines != counts[n]:
-                        f = batch[n]
-                        raise DumpCorruptError(self.filename, f, f"has {n_lines} atom lines, "
-                                               f"header says {counts[n]}",
-                                               step=int(self.steps[f]),
-                                               byte=int(self._offsets[f]))
-                blocks.append(block)
-        table = self._parse_lines(b"".join(blocks))
-        if table is None or len(table) != sum(counts):  # (loadtxt skips blank lines)
-            self._raise_unreadable(batch, blocks, counts)
-        return table
-
-    def _parse_lines(self, text: bytes):
-        """The atom lines `text` as a float table of the selected columns; None if one does
-        not parse.  LAMMPS separates the fields by one space; numpy's loadtxt splits on that
-        single character ~5 % faster than on any whitespace.  That fast path is taken only when
-        the first line splits into exactly the file's columns that way (a file with padded
-        fields takes the whitespace parser); loadtxt refuses a later line with another count,
-        and both parsers convert the same field text, so the numbers are identical."""
-        first = text[:text.find(b"\n")]
-        fields = first.split(b" ")
-        fast = len(fields) == len(self.file_columns) and all(fields)
-        try:
-            if fast:
-                try:
-                    return np.loadtxt(io.BytesIO(text), usecols=self._usecols, ndmin=2,
-                                      dtype=float, comments=None, delimiter=" ")
-                except ValueError:
-                    pass  # e.g. a double space in a later line: let the general parser judge
-            return np.loadtxt(io.BytesIO(text), usecols=self._usecols, ndmin=2, dtype=float,
-                              comments=None)
-        except ValueError:
-            return None
-
-    def _raise_unreadable(self, batch, blocks, counts):
-        """A batch did not parse (or gave another number of rows: loadtxt skips a blank
-        line): raise DumpCorruptError for its first unreadable frame."""
-        for f, block, n in zip(batch, blocks, counts):
-            if not block.strip() and n == 0:
-                continue
-            try:
-                rows = np.loadtxt(io.BytesIO(block), usecols=self._usecols, ndmin=2,
-                                  dtype=float, comments=None)
-            except ValueError as exc:
-                raise DumpCorruptError(self.filename, int(f), f"atom lines do not parse: {exc}",
-                                       step=int(self.steps[f]),
-                                       byte=int(self._offsets[f])) from None
-            if len(rows) != n:
-                raise DumpCorruptError(self.filename, int(f), f"has {len(rows)} readable atom "
-                                       f"lines (a blank one?), header says {n}",
-                                       step=int(self.steps[f]), byte=int(self._offsets[f]))
-        raise DumpCorruptError(self.filename, int(batch[0]), "atom lines do not parse")
