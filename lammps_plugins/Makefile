@@ -7,8 +7,10 @@ SITE := $(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_paths()['pur
 LMPINC := $(SITE)/lammps/include/lammps
 CXX := $(VENV)/bin/mpicxx
 # -fno-math-errno -fno-trapping-math: sqrt and divisions without errno or trap semantics, so the
-# pair loops can be vectorised; no reassociation (results unchanged to the bit)
-CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math
+# pair loops can be vectorised; no reassociation (results unchanged to the bit);
+# -ffp-contract=off: no a*b+c contracted to an FMA, so the AVX2 and baseline builds of pair
+# sph/wcsph's loop (target_clones) round alike
+CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math -ffp-contract=off
 CPPFLAGS += -I. -I$(LMPINC) -I$(VENV)/include -DLAMMPS_SMALLBIG
 LDFLAGS += -shared
 
@@ -22,8 +24,13 @@ all: $(TARGET)
 $(TARGET): $(OBJECTS)
 	$(CXX) $(LDFLAGS) -o $@ $^
 
+# the blocked pair loop of pair sph/wcsph: without tree sinking GCC leaves the gathered
+# per-neighbour loads where they are and if-converts (vectorises) the arithmetic loop of every
+# variant (with it, the variants for mixed type pairs stay scalar; -fopt-info-vec tells)
+VECFLAGS_pair_sph_wcsph.o := -fno-tree-sink
+
 %.o: %.cpp $(wildcard *.h)
-	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c -o $@ $<
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(VECFLAGS_$@) -c -o $@ $<
 
 clean:
 	rm -f $(OBJECTS) $(TARGET)

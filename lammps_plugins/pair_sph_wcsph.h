@@ -15,6 +15,15 @@ PairStyle(sph/wcsph,PairSPHWCSPH);
 
 #include "pair.h"
 
+// eval_block() is compiled twice on x86-64 Linux with GCC, for AVX2 and for the baseline
+// (SSE2), and the loader picks the one the CPU runs (an ifunc): the shipped build stays
+// portable. Contraction to FMA is off (Makefile), so both give the same numbers to the bit.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SEAWALL_TARGET_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SEAWALL_TARGET_CLONES
+#endif
+
 namespace LAMMPS_NS {
 
 class PairSPHWCSPH : public Pair {
@@ -22,7 +31,7 @@ class PairSPHWCSPH : public Pair {
   enum { LUCY, CUBIC, WENDLAND };
   enum { DIFF_NONE, DIFF_MOLTENI, DIFF_FOURTAKAS };
 
-  PairSPHWCSPH(class LAMMPS *);
+  PairSPHWCSPH(class LAMMPS *, const char *name = "sph/wcsph");
   ~PairSPHWCSPH() override;
   void compute(int, int) override;
   void settings(int, char **) override;
@@ -37,6 +46,7 @@ class PairSPHWCSPH : public Pair {
   static double kernel_gradient_over_r(int kind, double r, double support, int dim);
 
  protected:
+  const char *stylename;    // in error messages: sph/wcsph, or a derived style's name
   int kernel_kind, diffusion;
   double delta;      // density diffusion coefficient [-]
   double gvec[3];    // body acceleration for the hydrostatic correction [length/time^2]
@@ -62,6 +72,19 @@ class PairSPHWCSPH : public Pair {
   double *prho;    // p_i / rho_i^2 of owned and ghost atoms, once per step
   int nmax_prho;
 
+  // the blocked pair loop (eval_block): one record per owned and ghost atom, written once per
+  // step, {x, y, [z,] vx, vy, [vz,] rho, p/rho^2, 1/rho, m}
+  double *pack;
+  int nmax_pack;
+  // how the type pairs this style has coefficients for differ: UNIFORM, all the same;
+  // MIXED, only in alpha and ddt (the blocked loop gathers those per neighbour); GENERAL,
+  // in support or rho0/c0 too (the per-pair loop eval)
+  enum { UNIFORM, MIXED, GENERAL };
+  int typemix;
+  int typemix_known;
+  int tpfirst;    // tpair index of a type pair with coefficients (its constants: UNIFORM, MIXED)
+  void classify_type_pairs();
+
   // max over pairs within the support of |v_ij . r_ij| / (r_ij^2 + eta^2) [1/time], for the
   // viscous CFL term of fix sph/integrate; computed only while want_viscmax is set
   int want_viscmax;
@@ -69,6 +92,7 @@ class PairSPHWCSPH : public Pair {
 
   void allocate();
   template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void eval();
+  template <int DIM, int KERNEL, int DIFF, int MIX> SEAWALL_TARGET_CLONES void eval_block();
 };
 
 }    // namespace LAMMPS_NS
