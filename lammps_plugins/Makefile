@@ -15,7 +15,7 @@ CPPFLAGS += -I. -I$(LMPINC) -I$(VENV)/include -DLAMMPS_SMALLBIG
 LDFLAGS += -shared
 
 SOURCES := seawallplugin.cpp fix_wave_paddle.cpp fix_wall_sph_lj.cpp fix_sph_guard.cpp fix_sph_wall_pressure.cpp fix_sph_integrate.cpp \
-           pair_sph_taitwater_cubic.cpp pair_sph_wcsph.cpp group_types.cpp
+           pair_sph_taitwater_cubic.cpp pair_sph_wcsph.cpp pair_sph_wcsph_block.cpp group_types.cpp
 OBJECTS := $(SOURCES:.cpp=.o)
 TARGET := seawallplugin.so
 
@@ -27,7 +27,7 @@ $(TARGET): $(OBJECTS)
 # the blocked pair loop of pair sph/wcsph: without tree sinking GCC leaves the gathered
 # per-neighbour loads where they are and if-converts (vectorises) the arithmetic loop of every
 # variant (with it, the variants for mixed type pairs stay scalar; -fopt-info-vec tells)
-VECFLAGS_pair_sph_wcsph.o := -fno-tree-sink
+VECFLAGS_pair_sph_wcsph_block.o := -fno-tree-sink
 
 %.o: %.cpp $(wildcard *.h)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(VECFLAGS_$@) -c -o $@ $<

@@ -24,18 +24,16 @@
    is exactly antisymmetric: sum_i V_i drho_i^diff = 0 to round-off, and
    the result does not depend on which atom of a pair a list names first.
 
-   One fused pass over the half list does force, drho, desph and the
-   diffusion term. p/rho^2 (and 1/rho) are computed once per step for owned
-   and ghost atoms (ghost rho is forward-communicated by atom_style sph),
-   kernel and gradient are polynomials in r, the per type-pair constants
-   sit in one contiguous struct per type pair (set in init_one), the
-   viscosity takes one division. A blocked variant whose pair arithmetic
-   the compiler vectorised (compacted neighbours, then a branch-free loop,
-   then the scatter) executed more instructions (228 M against 186 M here,
-   stock sph/taitwater 235 M, 47 steps of 3575 atoms) and ran 1.2-1.45x
-   slower than this loop on the 2-core test machine (this one: 1.5x less
-   CPU than stock): with SSE2 the gathers
-   of x, vest, rho and p/rho^2 cost more than the arithmetic they save.
+   One fused pass over the half list (newton on or off) does force, drho,
+   desph and the diffusion term. p/rho^2 (and 1/rho) are computed once per
+   step for owned and ghost atoms (ghost rho is forward-communicated by
+   atom_style sph), kernel and gradient are polynomials in r, the per
+   type-pair constants sit in one contiguous struct per type pair (set in
+   init_one), the viscosity takes one division. Two loops: the blocked one
+   (pair_sph_wcsph_block.cpp: gather, a branch-free arithmetic loop the
+   compiler vectorises, scatter), unless a pairwise virial is tallied (per
+   atom, or global with newton off) or type pairs differ in support or EOS:
+   then the per-pair eval() below.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_wcsph.h"
@@ -53,19 +51,10 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace SPHWCSPH;
 
 static constexpr double PI = 3.14159265358979323846;
 
-// odd Taylor coefficients of (1 + s)^(1/7): binom(1/7, k) for k = 1, 3, 5, 7
-static constexpr double A7 = 1.0 / 7.0;
-static constexpr double H1 = A7;
-static constexpr double H3 = A7 * (A7 - 1.0) * (A7 - 2.0) / 6.0;
-static constexpr double H5 = H3 * (A7 - 3.0) * (A7 - 4.0) / 20.0;
-static constexpr double H7 = H5 * (A7 - 5.0) * (A7 - 6.0) / 42.0;
-// the series is used for |s| <= SMAX (truncation below 1e-9 of the term)
-static constexpr double SMAX = 0.1;
-
-static constexpr int NBLOCK = 128;    // neighbours per block of eval_block()
 
 
 /* ---------------------------------------------------------------------- */
@@ -74,7 +63,8 @@ PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp, const char *name) :
     Pair(lmp), stylename(name), rho0(nullptr), soundspeed(nullptr), B(nullptr), cut(nullptr), viscosity(nullptr),
     ddt(nullptr), wcoef(nullptr), hdiff(nullptr), eta2(nullptr), csum(nullptr), rhoH0(nullptr),
     sH(nullptr), tpair(nullptr), prho(nullptr), nmax_prho(0), pack(nullptr), nmax_pack(0),
-    typemix(GENERAL), typemix_known(0), tpfirst(-1), want_viscmax(0), viscmax(0.0)
+    typemix(GENERAL), typemix_known(0), tpfirst(-1), want_viscmax(0), viscmax(0.0),
+    nblocked(0.0)
 {
   if ((atom->esph_flag != 1) || (atom->rho_flag != 1) || (atom->vest_flag != 1))
     error->all(FLERR,
@@ -170,72 +160,15 @@ void PairSPHWCSPH::compute(int eflag, int vflag)
   const double *rho = atom->rho;
   const int *type = atom->type;
 
-  if (!evflag && typemix != GENERAL) {
-    // the blocked loop: one record per owned and ghost atom (ghost rho and vest are current:
-    // atom_style sph forward-communicates them, and fix sph/wall/pressure re-sends what it
-    // sets), then force, drho, desph and the diffusion term in one pass over the half list
-    const int dim = domain->dimension;
-    const int rec = 2 * dim + 4;
-    if (atom->nmax > nmax_pack) {
-      nmax_pack = atom->nmax;
-      memory->sfree(pack);
-      pack = static_cast<double *>(
-          memory->smalloc(sizeof(double) * rec * (bigint) nmax_pack, "pair:pack"));
-    }
-    const double *const xx = atom->x[0];
-    const double *const vv = atom->vest[0];
-    const double *const mass = atom->mass;
-    for (int i = 0; i < nall; i++) {
-      const int t = type[i];
-      const double tmp = rho[i] / rho0[t];
-      const double fi = tmp * tmp * tmp;
-      double *const p = pack + (bigint) rec * i;
-      for (int d = 0; d < dim; d++) {
-        p[d] = xx[3 * i + d];
-        p[dim + d] = vv[3 * i + d];
-      }
-      p[2 * dim] = rho[i];
-      p[2 * dim + 1] = B[t] * (fi * fi * tmp - 1.0) / (rho[i] * rho[i]);
-      p[2 * dim + 2] = 1.0 / rho[i];
-      p[2 * dim + 3] = mass[t];
-    }
-
-#define SEAWALL_BLOCK(DIM, K)                                                   \
-  do {                                                                          \
-    if (typemix == UNIFORM) {                                                   \
-      if (diffusion == DIFF_NONE)                                               \
-        eval_block<DIM, K, DIFF_NONE, UNIFORM>();                               \
-      else if (diffusion == DIFF_MOLTENI)                                       \
-        eval_block<DIM, K, DIFF_MOLTENI, UNIFORM>();                            \
-      else                                                                      \
-        eval_block<DIM, K, DIFF_FOURTAKAS, UNIFORM>();                          \
-    } else {                                                                    \
-      if (diffusion == DIFF_NONE)                                               \
-        eval_block<DIM, K, DIFF_NONE, MIXED>();                                 \
-      else if (diffusion == DIFF_MOLTENI)                                       \
-        eval_block<DIM, K, DIFF_MOLTENI, MIXED>();                              \
-      else                                                                      \
-        eval_block<DIM, K, DIFF_FOURTAKAS, MIXED>();                            \
-    }                                                                           \
-  } while (0)
-#define SEAWALL_BLOCK_K(DIM)             \
-  do {                                   \
-    if (kernel_kind == LUCY)             \
-      SEAWALL_BLOCK(DIM, LUCY);          \
-    else if (kernel_kind == CUBIC)       \
-      SEAWALL_BLOCK(DIM, CUBIC);         \
-    else                                 \
-      SEAWALL_BLOCK(DIM, WENDLAND);      \
-  } while (0)
-    if (dim == 2)
-      SEAWALL_BLOCK_K(2);
-    else
-      SEAWALL_BLOCK_K(3);
-#undef SEAWALL_BLOCK_K
-#undef SEAWALL_BLOCK
+  // the pair has no energy (ev_setup zeroed the tallies): an energy request alone leaves the
+  // blocked loop on (LAMMPS asks for energy on every step with a dump or fix ave/time output),
+  // as does a global virial by F.r (newton on); a pairwise virial (global with newton off,
+  // per atom) takes the per-pair loop, as do type pairs that differ in support or in rho0/c0
+  if (!vflag_either && typemix != GENERAL) {
+    nblocked += 1.0;
+    compute_blocked();
   } else {
-    // the per-pair loop: energy/virial tallies, or type pairs that differ in support or in
-    // rho0/c0. p / rho^2 of every owned and ghost atom, once
+    // the per-pair loop. p / rho^2 of every owned and ghost atom, once
     if (atom->nmax > nmax_prho) {
       nmax_prho = atom->nmax;
       memory->destroy(prho);
@@ -327,188 +260,6 @@ void PairSPHWCSPH::classify_type_pairs()
     }
   if (tpfirst < 0) typemix = GENERAL;    // nothing set (cannot run: init_one stops first)
   typemix_known = 1;
-}
-
-/* ----------------------------------------------------------------------
-   the blocked pair loop. For each atom i its half list is taken in blocks of up to NBLOCK
-   neighbours: (1) gather: the neighbours' records into small contiguous arrays (structure
-   of arrays), i's values subtracted; (2) arithmetic: every pair of the block without a
-   branch (the cutoff, the approaching-pair test of the viscosity and the kernel's pieces are
-   selects), written so the compiler vectorises it; pairs beyond the cutoff give exact zeros;
-   (3) scatter: i's sums and the j updates in list order. The expressions are those of eval()
-   to round-off (the 2D loop leaves out the z terms, which are exact zeros there).
-------------------------------------------------------------------------- */
-
-template <int DIM, int KERNEL, int DIFF, int MIX> SEAWALL_TARGET_CLONES void PairSPHWCSPH::eval_block()
-{
-  constexpr int REC = 2 * DIM + 4;
-  constexpr int NB = NBLOCK;
-  const double *const pk = pack;
-  double *const ff = atom->f[0];
-  double *const drho = atom->drho;
-  double *const desph = atom->desph;
-  const int *const type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton = force->newton_pair;
-  const int nt1 = atom->ntypes + 1;
-  const int vmax_on = want_viscmax;
-  const double gx = gvec[0], gy = gvec[1], gz = gvec[2];
-
-  // what all type pairs share (classify_type_pairs)
-  const TypePair &c0 = tpair[tpfirst];
-  const double cutsq0 = c0.cutsq, H = c0.H, wc = c0.wc, eta2c = c0.eta2, rhoH = c0.rhoH;
-  const double sHc = c0.sH;
-  const double hv = 0.01 * H * H;
-  const double twoinvH = 2.0 / H, invH = 1.0 / H;
-  // UNIFORM: alpha, ddt and the mass too
-  const double mavH0 = -c0.avisc * H, hd0 = c0.hd, m0 = c0.mj;
-
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
-  double vm = 0.0;
-
-  alignas(64) double bdx[NB], bdy[NB], bdz[NB], bvx[NB], bvy[NB], bvz[NB];
-  alignas(64) double brho[NB], bpr[NB], birho[NB], bm[NB], bav[NB], bhd[NB];
-  alignas(64) double bfx[NB], bfy[NB], bfz[NB], bdi[NB], bdj[NB], bde[NB], bvm[NB], bre[NB];
-  alignas(64) int bj[NB];
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double *const pi = pk + (bigint) REC * i;
-    const double xi = pi[0], yi = pi[1], zi = (DIM == 3) ? pi[2] : 0.0;
-    const double vxi = pi[DIM], vyi = pi[DIM + 1], vzi = (DIM == 3) ? pi[DIM + 2] : 0.0;
-    const double rhoi = pi[2 * DIM], pri = pi[2 * DIM + 1], irhoi = pi[2 * DIM + 2];
-    const double mi = pi[2 * DIM + 3];
-    const double nmi = -mi;
-    const double nmimj0 = nmi * m0;
-    const TypePair *const tpi = tpair + type[i] * nt1;
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
-
-    for (int k0 = 0; k0 < jnum; k0 += NB) {
-      const int n = MIN(NB, jnum - k0);
-
-      // (1) gather
-      for (int k = 0; k < n; k++) {
-        const int j = jlist[k0 + k] & NEIGHMASK;
-        bj[k] = j;
-        const double *const pj = pk + (bigint) REC * j;
-        bdx[k] = xi - pj[0];
-        bdy[k] = yi - pj[1];
-        if (DIM == 3) bdz[k] = zi - pj[2];
-        bvx[k] = vxi - pj[DIM];
-        bvy[k] = vyi - pj[DIM + 1];
-        if (DIM == 3) bvz[k] = vzi - pj[DIM + 2];
-        brho[k] = pj[2 * DIM];
-        bpr[k] = pj[2 * DIM + 1];
-        if (DIFF != DIFF_NONE) birho[k] = pj[2 * DIM + 2];
-        if (MIX == MIXED) {
-          const TypePair &c = tpi[type[j]];
-          bm[k] = pj[2 * DIM + 3];
-          bav[k] = -c.avisc * H;
-          bhd[k] = c.hd;
-        }
-      }
-
-      // (2) arithmetic, branch-free
-      for (int k = 0; k < n; k++) {
-        const double delx = bdx[k], dely = bdy[k];
-        const double delz = (DIM == 3) ? bdz[k] : 0.0;
-        double rsq = delx * delx + dely * dely;
-        if (DIM == 3) rsq += delz * delz;
-        // the cutoff test of eval() negated (a NaN distance counts as inside, as there)
-        const bool inside = !(rsq >= cutsq0);
-        const double r = std::sqrt(rsq);
-        double wfd;
-        if (KERNEL == LUCY) {
-          const double d = H - r;
-          wfd = wc * d * d;
-        } else if (KERNEL == CUBIC) {
-          const double q = r * twoinvH;
-          const double t = 2.0 - q;
-          // q < 1: -3 + 9/4 q;  1 <= q < 2: -3/4 (2 - q)^2 / q
-          const double w1 = -3.0 + 2.25 * q;
-          const double w2 = -0.75 * t * t / q;
-          wfd = wc * ((q < 1.0) ? w1 : w2);
-        } else {
-          const double w = 1.0 - r * invH;    // 1 - q/2
-          wfd = wc * w * w * w;
-        }
-        const double rhoj = brho[k];
-        double dvdr = delx * bvx[k] + dely * bvy[k];
-        if (DIM == 3) dvdr += delz * bvz[k];
-        // Monaghan (1992) viscosity on approaching pairs (see eval())
-        // (the select on dvdr: min(dvdr, 0) gives a zero term for receding pairs, and the
-        // gathered coefficient is loaded for every pair, which the vectoriser needs)
-        const double av = (MIX == MIXED) ? bav[k] : mavH0;
-        const double dvn = (dvdr < 0.0) ? dvdr : 0.0;
-        const double fvisc = av * dvn / ((rsq + hv) * (rhoi + rhoj));
-        const double mj = (MIX == MIXED) ? bm[k] : m0;
-        const double nmimj = (MIX == MIXED) ? nmi * mj : nmimj0;
-        const double fpair = nmimj * (pri + bpr[k] + fvisc) * wfd;
-        double di = mj * dvdr * wfd;
-        double dj = mi * dvdr * wfd;
-        if (DIFF != DIFF_NONE) {
-          double drh = rhoi - rhoj;
-          if (DIFF == DIFF_FOURTAKAS) {
-            double gr = gx * delx + gy * dely;
-            if (DIM == 3) gr += gz * delz;
-            const double s = sHc * gr;
-            const double s2 = s * s;
-            drh -= rhoH * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
-          }
-          const double hd = (MIX == MIXED) ? bhd[k] : hd0;
-          const double psi = hd * drh * rsq * wfd / (rsq + eta2c);
-          di += psi * mj * birho[k];
-          dj -= psi * mi * irhoi;
-        }
-        // for the viscous CFL term (its division in the loop below, only when asked for)
-        bvm[k] = inside ? std::fabs(dvdr) : 0.0;
-        bre[k] = rsq + eta2c;
-        // beyond the cutoff: exact zeros (each output selected, not multiplied by a mask, so
-        // that a NaN there does not leak in; eval() skips those pairs)
-        bfx[k] = inside ? delx * fpair : 0.0;
-        bfy[k] = inside ? dely * fpair : 0.0;
-        if (DIM == 3) bfz[k] = inside ? delz * fpair : 0.0;
-        bdi[k] = inside ? di : 0.0;
-        bdj[k] = inside ? dj : 0.0;
-        bde[k] = inside ? -0.5 * fpair * dvdr : 0.0;
-      }
-
-      // (3) scatter, in list order
-      for (int k = 0; k < n; k++) {
-        const int j = bj[k];
-        fxi += bfx[k];
-        fyi += bfy[k];
-        if (DIM == 3) fzi += bfz[k];
-        drhoi += bdi[k];
-        desphi += bde[k];
-        if (newton || j < nlocal) {
-          ff[3 * j] -= bfx[k];
-          ff[3 * j + 1] -= bfy[k];
-          if (DIM == 3) ff[3 * j + 2] -= bfz[k];
-          drho[j] += bdj[k];
-          desph[j] += bde[k];
-        }
-      }
-      if (vmax_on)
-        for (int k = 0; k < n; k++) {
-          const double a = bvm[k] / bre[k];
-          vm = (a > vm) ? a : vm;
-        }
-    }
-
-    ff[3 * i] += fxi;
-    ff[3 * i + 1] += fyi;
-    if (DIM == 3) ff[3 * i + 2] += fzi;
-    drho[i] += drhoi;
-    desph[i] += desphi;
-  }
-  viscmax = vm;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -868,6 +619,10 @@ void *PairSPHWCSPH::extract(const char *str, int &dim)
   if (strcmp(str, "sph/wcsph:viscmax") == 0) {
     dim = 0;
     return (void *) &viscmax;
+  }
+  if (strcmp(str, "sph/wcsph:blocked") == 0) {
+    dim = 0;
+    return (void *) &nblocked;
   }
   return nullptr;
 }

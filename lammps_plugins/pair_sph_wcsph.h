@@ -26,6 +26,17 @@ PairStyle(sph/wcsph,PairSPHWCSPH);
 
 namespace LAMMPS_NS {
 
+namespace SPHWCSPH {
+  // odd Taylor coefficients of (1 + s)^(1/7): binom(1/7, k) for k = 1, 3, 5, 7
+  constexpr double A7 = 1.0 / 7.0;
+  constexpr double H1 = A7;
+  constexpr double H3 = A7 * (A7 - 1.0) * (A7 - 2.0) / 6.0;
+  constexpr double H5 = H3 * (A7 - 3.0) * (A7 - 4.0) / 20.0;
+  constexpr double H7 = H5 * (A7 - 5.0) * (A7 - 6.0) / 42.0;
+  // the series is used for |s| <= SMAX (truncation below 1e-9 of the term)
+  constexpr double SMAX = 0.1;
+}    // namespace SPHWCSPH
+
 class PairSPHWCSPH : public Pair {
  public:
   enum { LUCY, CUBIC, WENDLAND };
@@ -90,7 +101,12 @@ class PairSPHWCSPH : public Pair {
   int want_viscmax;
   double viscmax;
 
+  // how many compute() calls took the blocked loop (a double for extract(): the tests check
+  // which loop they exercised)
+  double nblocked;
+
   void allocate();
+  void compute_blocked();
   template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void eval();
   template <int DIM, int KERNEL, int DIFF, int MIX> SEAWALL_TARGET_CLONES void eval_block();
 };
