@@ -12,27 +12,17 @@ PairStyle(sph/taitwater/cubic,PairSPHTaitwaterCubic);
 #ifndef SEAWALL_PAIR_SPH_TAITWATER_CUBIC_H
 #define SEAWALL_PAIR_SPH_TAITWATER_CUBIC_H
 
-#include "pair.h"
+#include "pair_sph_wcsph.h"
 
 namespace LAMMPS_NS {
 
-class PairSPHTaitwaterCubic : public Pair {
+// pair sph/wcsph with kernel cubic and no density diffusion, under the paper's style name and
+// syntax (no settings, six-value coefficients): its loops, so the paper scheme runs as fast
+class PairSPHTaitwaterCubic : public PairSPHWCSPH {
  public:
   PairSPHTaitwaterCubic(class LAMMPS *);
-  ~PairSPHTaitwaterCubic() override;
-  void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
-  double init_one(int, int) override;
-
-  // dW/dr divided by r for support radius `support` (= 2h) in `dim` dimensions [1/length^(dim+2)]
-  static double kernel_gradient_over_r(double r, double support, int dim);
-  static double kernel(double r, double support, int dim);
-
- protected:
-  double *rho0, *soundspeed, *B;
-  double **cut, **viscosity;
-  void allocate();
 };
 
 }    // namespace LAMMPS_NS

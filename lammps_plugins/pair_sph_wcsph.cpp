@@ -68,7 +68,7 @@ PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp, const char *name) :
 {
   if ((atom->esph_flag != 1) || (atom->rho_flag != 1) || (atom->vest_flag != 1))
     error->all(FLERR,
-               "Pair sph/wcsph needs the atom attributes rho, esph and vest (atom_style sph)");
+               "Pair {} needs the atom attributes rho, esph and vest (atom_style sph)", name);
   restartinfo = 0;
   single_enable = 0;
   kernel_kind = LUCY;
@@ -500,10 +500,10 @@ void PairSPHWCSPH::coeff(int narg, char **arg)
   const double c0_one = utils::numeric(FLERR, arg[3], false, lmp);
   const double alpha_one = utils::numeric(FLERR, arg[4], false, lmp);
   const double cut_one = utils::numeric(FLERR, arg[5], false, lmp);
-  if (rho0_one <= 0.0) error->all(FLERR, "Pair sph/wcsph rho0 = {} must be > 0", arg[2]);
-  if (c0_one <= 0.0) error->all(FLERR, "Pair sph/wcsph c0 = {} must be > 0", arg[3]);
-  if (alpha_one < 0.0) error->all(FLERR, "Pair sph/wcsph alpha = {} must be >= 0", arg[4]);
-  if (cut_one <= 0.0) error->all(FLERR, "Pair sph/wcsph support = {} must be > 0", arg[5]);
+  if (rho0_one <= 0.0) error->all(FLERR, "Pair {} rho0 = {} must be > 0", stylename, arg[2]);
+  if (c0_one <= 0.0) error->all(FLERR, "Pair {} c0 = {} must be > 0", stylename, arg[3]);
+  if (alpha_one < 0.0) error->all(FLERR, "Pair {} alpha = {} must be >= 0", stylename, arg[4]);
+  if (cut_one <= 0.0) error->all(FLERR, "Pair {} support = {} must be > 0", stylename, arg[5]);
   int ddt_one = 1;
   if (narg == 8) {
     if (strcmp(arg[6], "ddt") != 0)
@@ -529,7 +529,7 @@ void PairSPHWCSPH::coeff(int narg, char **arg)
       count++;
     }
   }
-  if (count == 0) error->all(FLERR, "Pair sph/wcsph: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0) error->all(FLERR, "Pair {}: no type pair in {} {}", stylename, arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -543,7 +543,7 @@ void PairSPHWCSPH::init_style()
 double PairSPHWCSPH::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
-    error->all(FLERR, "Pair sph/wcsph: coefficients for types {} {} are not set", i, j);
+    error->all(FLERR, "Pair {}: coefficients for types {} {} are not set", stylename, i, j);
   cut[j][i] = cut[i][j];
   viscosity[j][i] = viscosity[i][j];
   ddt[j][i] = ddt[i][j];

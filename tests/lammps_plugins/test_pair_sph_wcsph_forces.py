@@ -46,6 +46,8 @@ CASES = {
                               "2 2 1000.0 20.0 0.0 0.104 ddt no"], 1.3),
     # the paper's kernel
     "cubic-none": (2, "on", "sph/wcsph kernel cubic", ["* * 1000.0 20.0 0.1 0.104"]),
+    # the paper scheme's pair: sph/wcsph kernel cubic under another name
+    "taitwater-cubic": (2, "on", "sph/taitwater/cubic", ["* * 1000.0 20.0 0.1 0.104"]),
     "lucy-none": (2, "on", "sph/wcsph", ["* * 1000.0 20.0 0.1 0.104"]),
     "wendland-molteni": (2, "on", "sph/wcsph kernel wendland diffusion molteni delta 0.1",
                          ["* * 1000.0 20.0 0.05 0.104"]),
@@ -224,13 +226,21 @@ def test_blocked_loop_equals_per_pair_loop_to_round_off(evaluated, name):
 
 def test_the_cases_differ_from_each_other(reference):
     # a reference that did not depend on kernel, diffusion or type mix would pass for the
-    # wrong reason (newton off must give the same numbers as on: left out)
-    cases = {k: v for k, v in reference["cases"].items() if "newton-off" not in k}
+    # wrong reason (newton off must give the same numbers as on, sph/taitwater/cubic those of
+    # sph/wcsph kernel cubic: left out)
+    cases = {k: v for k, v in reference["cases"].items()
+             if "newton-off" not in k and k != "taitwater-cubic"}
     names = sorted(cases)
     for i, a in enumerate(names):
         for b in names[i + 1:]:
             if cases[a]["dim"] == cases[b]["dim"]:
                 assert relerr(cases[a]["drho"], cases[b]["drho"]) > 1e-3, (a, b)
+
+
+def test_sph_taitwater_cubic_is_sph_wcsph_kernel_cubic(reference):
+    a, b = reference["cases"]["taitwater-cubic"], reference["cases"]["cubic-none"]
+    for key in ("f", "drho", "desph", "stress"):
+        assert a[key] == b[key], key
 
 
 def test_newton_off_gives_newton_on(reference):
