@@ -238,7 +238,12 @@ template <int DIM, int KERNEL, int DIFF, int MIX> SEAWALL_TARGET_CLONES void Pai
       // loaded for every pair, which the vectoriser needs
       const double av = (MIX == MIXED) ? bav[k] : mavH0;
       const double dvn = (dvdr < 0.0) ? dvdr : 0.0;
-      const double fvisc = av * dvn / ((rsq + hv) * brs[k]);
+      // with diffusion the two divisions (viscosity, diffusion) share one reciprocal: the
+      // divider is the loop's slowest unit
+      const double dv = (rsq + hv) * brs[k];
+      const double de2 = rsq + eta2c;
+      const double rcp = (DIFF != DIFF_NONE) ? 1.0 / (dv * de2) : 0.0;
+      const double fvisc = (DIFF != DIFF_NONE) ? av * dvn * de2 * rcp : av * dvn / dv;
       const double mi = (MIX == MIXED) ? bmi[k] : m0;
       const double mj = (MIX == MIXED) ? bmj[k] : m0;
       const double fpair = -mi * mj * (bps[k] + fvisc) * wfd;
@@ -254,7 +259,7 @@ template <int DIM, int KERNEL, int DIFF, int MIX> SEAWALL_TARGET_CLONES void Pai
           drh -= rhoH * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
         }
         const double hd = (MIX == MIXED) ? bhd[k] : hd0;
-        const double psi = hd * drh * rsq * wfd / (rsq + eta2c);
+        const double psi = hd * drh * rsq * wfd * dv * rcp;
         di += psi * mj * bvj[k];
         dj -= psi * mi * bai[k];
       }
