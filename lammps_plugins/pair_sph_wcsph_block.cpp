@@ -32,7 +32,7 @@ void PairSPHWCSPH::compute_blocked()
   const int nall = atom->nlocal + atom->nghost;
   const double *const rho = atom->rho;
   const int *const type = atom->type;
-  // the blocked loop: one record per owned and ghost atom (ghost rho and vest are current:
+  // one record per owned and ghost atom (ghost rho and vest are current:
   // atom_style sph forward-communicates them, and fix sph/wall/pressure re-sends what it
   // sets), then force, drho, desph and the diffusion term in one pass over the half list
   const int dim = domain->dimension;
@@ -62,32 +62,32 @@ void PairSPHWCSPH::compute_blocked()
   }
 
 #define SEAWALL_BLOCK(DIM, K)                                                   \
-do {                                                                          \
-  if (typemix == UNIFORM) {                                                   \
-    if (diffusion == DIFF_NONE)                                               \
-      eval_block<DIM, K, DIFF_NONE, UNIFORM>();                               \
-    else if (diffusion == DIFF_MOLTENI)                                       \
-      eval_block<DIM, K, DIFF_MOLTENI, UNIFORM>();                            \
-    else                                                                      \
-      eval_block<DIM, K, DIFF_FOURTAKAS, UNIFORM>();                          \
-  } else {                                                                    \
-    if (diffusion == DIFF_NONE)                                               \
-      eval_block<DIM, K, DIFF_NONE, MIXED>();                                 \
-    else if (diffusion == DIFF_MOLTENI)                                       \
-      eval_block<DIM, K, DIFF_MOLTENI, MIXED>();                              \
-    else                                                                      \
-      eval_block<DIM, K, DIFF_FOURTAKAS, MIXED>();                            \
-  }                                                                           \
-} while (0)
+  do {                                                                          \
+    if (typemix == UNIFORM) {                                                   \
+      if (diffusion == DIFF_NONE)                                               \
+        eval_block<DIM, K, DIFF_NONE, UNIFORM>();                               \
+      else if (diffusion == DIFF_MOLTENI)                                       \
+        eval_block<DIM, K, DIFF_MOLTENI, UNIFORM>();                            \
+      else                                                                      \
+        eval_block<DIM, K, DIFF_FOURTAKAS, UNIFORM>();                          \
+    } else {                                                                    \
+      if (diffusion == DIFF_NONE)                                               \
+        eval_block<DIM, K, DIFF_NONE, MIXED>();                                 \
+      else if (diffusion == DIFF_MOLTENI)                                       \
+        eval_block<DIM, K, DIFF_MOLTENI, MIXED>();                              \
+      else                                                                      \
+        eval_block<DIM, K, DIFF_FOURTAKAS, MIXED>();                            \
+    }                                                                           \
+  } while (0)
 #define SEAWALL_BLOCK_K(DIM)             \
-do {                                   \
-  if (kernel_kind == LUCY)             \
-    SEAWALL_BLOCK(DIM, LUCY);          \
-  else if (kernel_kind == CUBIC)       \
-    SEAWALL_BLOCK(DIM, CUBIC);         \
-  else                                 \
-    SEAWALL_BLOCK(DIM, WENDLAND);      \
-} while (0)
+  do {                                   \
+    if (kernel_kind == LUCY)             \
+      SEAWALL_BLOCK(DIM, LUCY);          \
+    else if (kernel_kind == CUBIC)       \
+      SEAWALL_BLOCK(DIM, CUBIC);         \
+    else                                 \
+      SEAWALL_BLOCK(DIM, WENDLAND);      \
+  } while (0)
   if (dim == 2)
     SEAWALL_BLOCK_K(2);
   else
