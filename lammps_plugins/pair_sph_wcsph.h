@@ -106,7 +106,8 @@ class PairSPHWCSPH : public Pair {
   double nblocked;
 
   void allocate();
-  void compute_blocked();
+  void compute_blocked();     // pair_sph_wcsph_block.cpp
+  void compute_per_pair();    // pair_sph_wcsph_pair.cpp
   template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void eval();
   template <int DIM, int KERNEL, int DIFF, int MIX> SEAWALL_TARGET_CLONES void eval_block();
 };

@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    pair sph/wcsph: the blocked pair loop (compute() takes it unless a pairwise
    virial is tallied or type pairs differ in support, rho0 or c0; then the
-   per-pair loop eval() in pair_sph_wcsph.cpp). Same physics and, to
+   per-pair loop eval() in pair_sph_wcsph_pair.cpp). Same physics and, to
    round-off, the same numbers as eval().
 ------------------------------------------------------------------------- */
 
