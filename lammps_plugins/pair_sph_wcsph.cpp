@@ -24,18 +24,16 @@
    is exactly antisymmetric: sum_i V_i drho_i^diff = 0 to round-off, and
    the result does not depend on which atom of a pair a list names first.
 
-   One fused pass over the half list does force, drho, desph and the
-   diffusion term. p/rho^2 (and 1/rho) are computed once per step for owned
-   and ghost atoms (ghost rho is forward-communicated by atom_style sph),
-   kernel and gradient are polynomials in r, the per type-pair constants
-   sit in one contiguous struct per type pair (set in init_one), the
-   viscosity takes one division. A blocked variant whose pair arithmetic
-   the compiler vectorised (compacted neighbours, then a branch-free loop,
-   then the scatter) executed more instructions (228 M against 186 M here,
-   stock sph/taitwater 235 M, 47 steps of 3575 atoms) and ran 1.2-1.45x
-   slower than this loop on the 2-core test machine (this one: 1.5x less
-   CPU than stock): with SSE2 the gathers
-   of x, vest, rho and p/rho^2 cost more than the arithmetic they save.
+   One fused pass over the half list (newton on or off) does force, drho,
+   desph and the diffusion term. p/rho^2 (and 1/rho) are computed once per
+   step for owned and ghost atoms (ghost rho is forward-communicated by
+   atom_style sph), kernel and gradient are polynomials in r, the per
+   type-pair constants sit in one contiguous struct per type pair (set in
+   init_one), the viscosity takes one division. Two loops: the blocked one
+   (pair_sph_wcsph_block.cpp: gather, a branch-free arithmetic loop the
+   compiler vectorises, scatter), unless a pairwise virial is tallied (per
+   atom, or global with newton off) or type pairs differ in support or EOS:
+   then the per-pair eval() (pair_sph_wcsph_pair.cpp).
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_wcsph.h"
@@ -53,30 +51,24 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace SPHWCSPH;
 
 static constexpr double PI = 3.14159265358979323846;
 
-// odd Taylor coefficients of (1 + s)^(1/7): binom(1/7, k) for k = 1, 3, 5, 7
-static constexpr double A7 = 1.0 / 7.0;
-static constexpr double H1 = A7;
-static constexpr double H3 = A7 * (A7 - 1.0) * (A7 - 2.0) / 6.0;
-static constexpr double H5 = H3 * (A7 - 3.0) * (A7 - 4.0) / 20.0;
-static constexpr double H7 = H5 * (A7 - 5.0) * (A7 - 6.0) / 42.0;
-// the series is used for |s| <= SMAX (truncation below 1e-9 of the term)
-static constexpr double SMAX = 0.1;
 
-static constexpr int NBLOCK = 256;    // neighbours per vectorised block
 
 /* ---------------------------------------------------------------------- */
 
-PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp) :
-    Pair(lmp), rho0(nullptr), soundspeed(nullptr), B(nullptr), cut(nullptr), viscosity(nullptr),
+PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp, const char *name) :
+    Pair(lmp), stylename(name), rho0(nullptr), soundspeed(nullptr), B(nullptr), cut(nullptr), viscosity(nullptr),
     ddt(nullptr), wcoef(nullptr), hdiff(nullptr), eta2(nullptr), csum(nullptr), rhoH0(nullptr),
-    sH(nullptr), tpair(nullptr), prho(nullptr), nmax_prho(0), want_viscmax(0), viscmax(0.0)
+    sH(nullptr), tpair(nullptr), prho(nullptr), nmax_prho(0), pack(nullptr), nmax_pack(0),
+    typemix(GENERAL), typemix_known(0), tpfirst(-1), want_viscmax(0), viscmax(0.0),
+    nblocked(0.0)
 {
   if ((atom->esph_flag != 1) || (atom->rho_flag != 1) || (atom->vest_flag != 1))
     error->all(FLERR,
-               "Pair sph/wcsph needs the atom attributes rho, esph and vest (atom_style sph)");
+               "Pair {} needs the atom attributes rho, esph and vest (atom_style sph)", name);
   restartinfo = 0;
   single_enable = 0;
   kernel_kind = LUCY;
@@ -89,6 +81,7 @@ PairSPHWCSPH::PairSPHWCSPH(LAMMPS *lmp) :
 PairSPHWCSPH::~PairSPHWCSPH()
 {
   memory->destroy(prho);
+  memory->sfree(pack);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -160,67 +153,20 @@ double PairSPHWCSPH::kernel_gradient_over_r(int kind, double r, double support, 
 void PairSPHWCSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-
-  // p / rho^2 of every owned and ghost atom, once (ghost rho is current: atom_style sph
-  // forward-communicates it, and fix sph/wall/pressure re-sends what it sets)
-  const int nall = atom->nlocal + atom->nghost;
-  if (atom->nmax > nmax_prho) {
-    nmax_prho = atom->nmax;
-    memory->destroy(prho);
-    memory->create(prho, 2 * nmax_prho, "pair:prho");    // p/rho^2, then 1/rho
-  }
-  {
-    const double *rho = atom->rho;
-    const int *type = atom->type;
-    for (int i = 0; i < nall; i++) {
-      const int t = type[i];
-      const double tmp = rho[i] / rho0[t];
-      double fi = tmp * tmp * tmp;
-      prho[i] = B[t] * (fi * fi * tmp - 1.0) / (rho[i] * rho[i]);
-    }
-    if (diffusion != DIFF_NONE)
-      for (int i = 0; i < nall; i++) prho[nmax_prho + i] = 1.0 / rho[i];
-  }
+  if (!typemix_known) classify_type_pairs();
 
   viscmax = 0.0;
-  const int newton = force->newton_pair;
-#define SEAWALL_EVAL(K, D)     \
-  do {                         \
-    if (evflag) {              \
-      if (newton)              \
-        eval<K, D, 1, 1, 0>(); \
-      else                     \
-        eval<K, D, 0, 1, 0>(); \
-    } else if (want_viscmax) { \
-      if (newton)              \
-        eval<K, D, 1, 0, 1>(); \
-      else                     \
-        eval<K, D, 0, 0, 1>(); \
-    } else {                   \
-      if (newton)              \
-        eval<K, D, 1, 0, 0>(); \
-      else                     \
-        eval<K, D, 0, 0, 0>(); \
-    }                          \
-  } while (0)
-#define SEAWALL_EVAL_K(K)               \
-  do {                                  \
-    if (diffusion == DIFF_NONE)         \
-      SEAWALL_EVAL(K, DIFF_NONE);       \
-    else if (diffusion == DIFF_MOLTENI) \
-      SEAWALL_EVAL(K, DIFF_MOLTENI);    \
-    else                                \
-      SEAWALL_EVAL(K, DIFF_FOURTAKAS);  \
-  } while (0)
 
-  if (kernel_kind == LUCY)
-    SEAWALL_EVAL_K(LUCY);
-  else if (kernel_kind == CUBIC)
-    SEAWALL_EVAL_K(CUBIC);
-  else
-    SEAWALL_EVAL_K(WENDLAND);
-#undef SEAWALL_EVAL_K
-#undef SEAWALL_EVAL
+  // the pair has no energy (ev_setup zeroed the tallies): an energy request alone leaves the
+  // blocked loop on (LAMMPS asks for energy on every step with a dump or fix ave/time output),
+  // as does a global virial by F.r (newton on); a pairwise virial (global with newton off,
+  // per atom) takes the per-pair loop, as do type pairs that differ in support or in rho0/c0
+  if (!vflag_either && typemix != GENERAL) {
+    nblocked += 1.0;
+    compute_blocked();
+  } else {
+    compute_per_pair();
+  }
 
   // with evflag set the viscous maximum is computed too (the ev loop is not the hot path)
   if (want_viscmax) {
@@ -232,118 +178,33 @@ void PairSPHWCSPH::compute(int eflag, int vflag)
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   which loop the type pairs allow (after every init: coefficients and masses may change)
+------------------------------------------------------------------------- */
 
-template <int KERNEL, int DIFF, int NEWTON, int EVFLAG, int VISCMAX> void PairSPHWCSPH::eval()
+void PairSPHWCSPH::classify_type_pairs()
 {
-  // flat views of the per-atom arrays (LAMMPS allocates x, v, f contiguously)
-  const double *const xx = atom->x[0];
-  double *const ff = atom->f[0];
-  const double *const vv = atom->vest[0];
-  const double *const rho = atom->rho;
-  double *const drho = atom->drho;
-  double *const desph = atom->desph;
-  const double *const mass = atom->mass;
-  const int *const type = atom->type;
-  const int nlocal = atom->nlocal;
-  const double *const pr = prho;
-  const double *const irho = prho + nmax_prho;    // 1/rho, second half of the buffer
-  const double gx = gvec[0], gy = gvec[1], gz = gvec[2];
-  const int nt1 = atom->ntypes + 1;
-
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  double vm = 0.0;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double xi = xx[3 * i], yi = xx[3 * i + 1], zi = xx[3 * i + 2];
-    const double vxi = vv[3 * i], vyi = vv[3 * i + 1], vzi = vv[3 * i + 2];
-    const double rhoi = rho[i];
-    const double pri = pr[i];
-    const double irhoi = (DIFF != DIFF_NONE) ? irho[i] : 0.0;
-    const double mi = mass[itype];
-    const TypePair *const tpi = tpair + itype * nt1;
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - xx[3 * j];
-      const double dely = yi - xx[3 * j + 1];
-      const double delz = zi - xx[3 * j + 2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const TypePair &c = tpi[type[j]];
-      if (rsq >= c.cutsq) continue;
-
-      const double H = c.H;
-      const double r = std::sqrt(rsq);
-      double wfd;
-      if (KERNEL == LUCY) {
-        const double d = H - r;
-        wfd = c.wc * d * d;
-      } else if (KERNEL == CUBIC) {
-        const double q = 2.0 * r / H;
-        const double t = 2.0 - q;
-        // q < 1: -3 + 9/4 q;  1 <= q < 2: -3/4 (2 - q)^2 / q
-        wfd = c.wc * ((q < 1.0) ? (-3.0 + 2.25 * q) : (-0.75 * t * t / q));
-      } else {
-        const double w = 1.0 - r / H;    // 1 - q/2
-        wfd = c.wc * w * w * w;
+  const int n = atom->ntypes;
+  const int nt1 = n + 1;
+  typemix = UNIFORM;
+  tpfirst = -1;
+  for (int i = 1; i <= n; i++)
+    for (int j = 1; j <= n; j++) {
+      if (!setflag[MIN(i, j)][MAX(i, j)]) continue;
+      const TypePair &c = tpair[i * nt1 + j];
+      if (tpfirst < 0) {
+        tpfirst = i * nt1 + j;
+        continue;
       }
-      const double rhoj = rho[j];
-      const double mj = c.mj;
-      const double dvdr =
-          delx * (vxi - vv[3 * j]) + dely * (vyi - vv[3 * j + 1]) + delz * (vzi - vv[3 * j + 2]);
-      // Monaghan (1992) viscosity on approaching pairs, length = support (sph/taitwater's h):
-      // -alpha (c_i + c_j) [H dvdr / (r^2 + 0.01 H^2)] / (rho_i + rho_j), one division
-      double fvisc = 0.0;
-      if (dvdr < 0.0) fvisc = -c.avisc * H * dvdr / ((rsq + 0.01 * H * H) * (rhoi + rhoj));
-      const double fpair = -mi * mj * (pri + pr[j] + fvisc) * wfd;
-      const double de = -0.5 * fpair * dvdr;
-      double dj = mi * dvdr * wfd;
-      fxi += delx * fpair;
-      fyi += dely * fpair;
-      fzi += delz * fpair;
-      drhoi += mj * dvdr * wfd;
-      desphi += de;
-      if (DIFF != DIFF_NONE) {
-        double drh = rhoi - rhoj;
-        if (DIFF == DIFF_FOURTAKAS) {
-          const double s = c.sH * (gx * delx + gy * dely + gz * delz);
-          const double s2 = s * s;
-          drh -= c.rhoH * s * (H1 + s2 * (H3 + s2 * (H5 + s2 * H7)));
-        }
-        const double psi = c.hd * drh * rsq * wfd / (rsq + c.eta2);
-        drhoi += psi * mj * irho[j];
-        dj -= psi * mi * irhoi;
-      }
-      if (VISCMAX || (EVFLAG && want_viscmax)) {
-        const double a = std::fabs(dvdr) / (rsq + c.eta2);
-        vm = (a > vm) ? a : vm;
-      }
-      if (NEWTON || j < nlocal) {
-        ff[3 * j] -= delx * fpair;
-        ff[3 * j + 1] -= dely * fpair;
-        ff[3 * j + 2] -= delz * fpair;
-        drho[j] += dj;
-        desph[j] += de;
-      }
-      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, fpair, delx, dely, delz);
+      const TypePair &a = tpair[tpfirst];
+      if (c.cutsq != a.cutsq || c.H != a.H || c.wc != a.wc || c.eta2 != a.eta2 ||
+          c.rhoH != a.rhoH || c.sH != a.sH)
+        typemix = GENERAL;
+      else if (typemix == UNIFORM && (c.avisc != a.avisc || c.hd != a.hd || c.mj != a.mj))
+        typemix = MIXED;
     }
-
-    ff[3 * i] += fxi;
-    ff[3 * i + 1] += fyi;
-    ff[3 * i + 2] += fzi;
-    drho[i] += drhoi;
-    desph[i] += desphi;
-  }
-  if (VISCMAX || EVFLAG) viscmax = vm;
+  if (tpfirst < 0) typemix = GENERAL;    // nothing set (cannot run: init_one stops first)
+  typemix_known = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -470,10 +331,10 @@ void PairSPHWCSPH::coeff(int narg, char **arg)
   const double c0_one = utils::numeric(FLERR, arg[3], false, lmp);
   const double alpha_one = utils::numeric(FLERR, arg[4], false, lmp);
   const double cut_one = utils::numeric(FLERR, arg[5], false, lmp);
-  if (rho0_one <= 0.0) error->all(FLERR, "Pair sph/wcsph rho0 = {} must be > 0", arg[2]);
-  if (c0_one <= 0.0) error->all(FLERR, "Pair sph/wcsph c0 = {} must be > 0", arg[3]);
-  if (alpha_one < 0.0) error->all(FLERR, "Pair sph/wcsph alpha = {} must be >= 0", arg[4]);
-  if (cut_one <= 0.0) error->all(FLERR, "Pair sph/wcsph support = {} must be > 0", arg[5]);
+  if (rho0_one <= 0.0) error->all(FLERR, "Pair {} rho0 = {} must be > 0", stylename, arg[2]);
+  if (c0_one <= 0.0) error->all(FLERR, "Pair {} c0 = {} must be > 0", stylename, arg[3]);
+  if (alpha_one < 0.0) error->all(FLERR, "Pair {} alpha = {} must be >= 0", stylename, arg[4]);
+  if (cut_one <= 0.0) error->all(FLERR, "Pair {} support = {} must be > 0", stylename, arg[5]);
   int ddt_one = 1;
   if (narg == 8) {
     if (strcmp(arg[6], "ddt") != 0)
@@ -499,7 +360,7 @@ void PairSPHWCSPH::coeff(int narg, char **arg)
       count++;
     }
   }
-  if (count == 0) error->all(FLERR, "Pair sph/wcsph: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0) error->all(FLERR, "Pair {}: no type pair in {} {}", stylename, arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -507,12 +368,13 @@ void PairSPHWCSPH::coeff(int narg, char **arg)
 void PairSPHWCSPH::init_style()
 {
   neighbor->add_request(this);
+  typemix_known = 0;    // init_one may change the type-pair constants: classify again
 }
 
 double PairSPHWCSPH::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
-    error->all(FLERR, "Pair sph/wcsph: coefficients for types {} {} are not set", i, j);
+    error->all(FLERR, "Pair {}: coefficients for types {} {} are not set", stylename, i, j);
   cut[j][i] = cut[i][j];
   viscosity[j][i] = viscosity[i][j];
   ddt[j][i] = ddt[i][j];
@@ -589,10 +451,15 @@ void *PairSPHWCSPH::extract(const char *str, int &dim)
     dim = 0;
     return (void *) &viscmax;
   }
+  if (strcmp(str, "sph/wcsph:blocked") == 0) {
+    dim = 0;
+    return (void *) &nblocked;
+  }
   return nullptr;
 }
 
 double PairSPHWCSPH::memory_usage()
 {
-  return Pair::memory_usage() + 2.0 * static_cast<double>(nmax_prho) * sizeof(double);
+  return Pair::memory_usage() + 2.0 * static_cast<double>(nmax_prho) * sizeof(double) +
+      (2.0 * domain->dimension + 4.0) * static_cast<double>(nmax_pack) * sizeof(double);
 }
