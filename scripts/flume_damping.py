@@ -38,6 +38,8 @@ def main(argv=None) -> int:
     ap.add_argument("--mach", type=float, nargs="+", default=[0.1, 0.2],
                     help="Mach numbers to run (c0 = max speed / Mach)")
     ap.add_argument("--t-end", type=float, help="simulated time [s] (default the scene's)")
+    ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                    help="another scene field for every run, e.g. resolution.kernel=wendland")
     ap.add_argument("--out", type=Path, default=repo_root() / "runs" / "flume_damping")
     ap.add_argument("--results", type=Path, default=repo_root() / "results" / "flume_damping.md")
     args = ap.parse_args(argv)
@@ -51,7 +53,8 @@ def main(argv=None) -> int:
              f"`scripts/flume_damping.py --dx {args.dx:g}"
              + "".join(f" --scheme {s}" for s in args.scheme or ["stock"])
              + f" --walls {' '.join(args.walls)} --mach {' '.join(f'{m:g}' for m in args.mach)}"
-             + (f" --t-end {args.t_end:g}" if args.t_end else "") + "` "
+             + (f" --t-end {args.t_end:g}" if args.t_end else "")
+             + "".join(f" --set {item}" for item in args.set) + "` "
              f"({time.strftime('%Y-%m-%d %H:%M')}): inputs/scenes/flume_biesel.toml (h = 0.5 m, "
              "target H = 0.077 m, T = 1.6 s, L = 3.08 m); wave heights "
              "(mean of the incident waves) at 1, 2, 3 L relative to the target; the height ratio "
@@ -76,8 +79,15 @@ def _variant(args, scheme: str, treatment: str, mach: float) -> tuple:
                "fluid.mach": mach}
     if args.t_end:
         changes["time.t_end"] = args.t_end
+    for item in args.set:
+        field, _, value = item.partition("=")
+        try:
+            changes[field] = float(value)
+        except ValueError:
+            changes[field] = value
     scene = case_scene("flume", "flume_biesel", "ci").replace(changes)
-    out = args.out / f"{scheme}_{treatment.replace('+', '_')}_mach{mach:g}"
+    tag = "".join(f"_{item.rpartition('.')[2]}" for item in args.set).replace("=", "")
+    out = args.out / f"{scheme}_{treatment.replace('+', '_')}_mach{mach:g}{tag}"
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     rep = flume_case(None, scene, out, treatment)
