@@ -44,7 +44,7 @@ def dambreak_p1(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMEN
     for treatment in treatments:
         scene = case_scene("p1", "dambreak_buchner", size, wide_band=True,
                            scheme=scheme).replace({"walls.treatment": treatment})
-        rep = _p1_one(rep, scene, out_dir, treatment)
+        rep = p1_case(rep, scene, out_dir, treatment)
     return rep
 
 
@@ -73,7 +73,9 @@ def p1_experiment_note() -> str:
             f"mean over the plateau")
 
 
-def _p1_one(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str) -> CaseReport:
+def p1_case(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str) -> CaseReport:
+    """Run the P1 dam break for one wall treatment and add its metrics (every estimator) and
+    figure to `rep` (a new report if None)."""
     dx = scene.resolution.dx
     tp = tprefix(treatment)
     run_dir, wall = run(scene, out_dir / tname("p1", treatment))
