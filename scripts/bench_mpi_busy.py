@@ -17,11 +17,12 @@ import argparse
 import multiprocessing
 import os
 import shutil
+import subprocess
 import tempfile
 import time
 from pathlib import Path
 
-from seawall.run.lammps import run_lammps
+from seawall.run.lammps import lammps_command
 from seawall.run.rundir import WAVE_IN, WAVE_PARTS
 from seawall.run.runtime import lammps_env
 from seawall.run.wave_vars import lammps_vars
@@ -29,7 +30,7 @@ from seawall.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 SETTINGS = {  # name -> MPICH control variables (MPICH 5: strings in the library's help text)
-    "default (busy polling)": {},
+    "MPICH's defaults (busy polling)": {},
     "MPIR_CVAR_CH4_PROGRESS_THROTTLE=1": {"MPIR_CVAR_CH4_PROGRESS_THROTTLE": "1"},
     "MPIR_CVAR_ENABLE_HEAVY_YIELD=1": {"MPIR_CVAR_ENABLE_HEAVY_YIELD": "1"},
     "MPIR_CVAR_POLLS_BEFORE_YIELD=1": {"MPIR_CVAR_POLLS_BEFORE_YIELD": "1"},
@@ -42,19 +43,14 @@ def _spin(stop) -> None:
         pass
 
 
-def _run_once(work: Path, variables: dict, env: dict) -> float:
-    saved = {key: os.environ.get(key) for key in env}
-    os.environ.update(env)
-    try:
-        start = time.perf_counter()
-        run_lammps(input=work / WAVE_IN, cwd=work, ranks=2, variables=variables)
-        return time.perf_counter() - start
-    finally:
-        for key, value in saved.items():
-            if value is None:
-                os.environ.pop(key, None)
-            else:
-                os.environ[key] = value
+def _run_once(work: Path, variables: dict, setting: dict) -> float:
+    """Wall time [s] of one 2-rank run with only `setting`'s MPICH variables set."""
+    env = {k: v for k, v in lammps_env().items() if not k.startswith("MPIR_CVAR_")}
+    env.update(setting)
+    cmd = lammps_command(input=work / WAVE_IN, ranks=2, variables=variables, cwd=work)
+    start = time.perf_counter()
+    subprocess.run(cmd, cwd=work, env=env, stdout=subprocess.DEVNULL, check=True)
+    return time.perf_counter() - start
 
 
 def main(argv=None) -> int:
@@ -81,8 +77,6 @@ def main(argv=None) -> int:
             try:
                 for _ in range(args.repeats):
                     for name, env in SETTINGS.items():
-                        # a setting our runner already makes is switched off for the default
-                        env = env or {key: "0" for key in OURS}
                         wall = _run_once(work, variables, env)
                         best[load, name] = min(best.get((load, name), wall), wall)
                         print(f"{load:14s} {name:36s} {wall:7.2f} s", flush=True)
@@ -91,7 +85,7 @@ def main(argv=None) -> int:
                 if spinner.is_alive():
                     spinner.join()
     load_end = os.getloadavg()
-    idle0 = best["idle", "default (busy polling)"]
+    idle0 = best["idle", "MPICH's defaults (busy polling)"]
     lines = ["# Two MPI ranks on a machine with a busy core", "",
              f"`scripts/bench_mpi_busy.py --repeats {args.repeats} --dx {args.dx:g} "
              f"--t-end {args.t_end:g}` ({time.strftime('%Y-%m-%d %H:%M')}, "

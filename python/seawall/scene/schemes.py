@@ -15,6 +15,9 @@ SCENE --scheme NAME` runs any scene with another scheme.
   position of the same time at the force call) with the hydrostatic-corrected density
   diffusion of Fourtakas et al. (2019) in pair sph/wcsph, Adami wall layers, low viscosity
   and a CFL number 2.5x the others' (results/scheme/integrator.md: the stable c0 dt/h).
+* ``pc-ddt-wendland``: pc-ddt with the Wendland C2 kernel at h/dx 2 (about 2.4x the neighbours
+  of Lucy at 1.3, a 1.5x longer step): the wall pressure's scatter and the flume's wave decay
+  several times lower (results/scheme/p1_variants_ci.md, results/scheme/flume_damping.md).
 """
 
 from __future__ import annotations
@@ -66,6 +69,9 @@ SCHEMES: dict[str, Scheme] = {s.name: s for s in (
     Scheme(name="pc-ddt", summary="predictor-corrector, Fourtakas density diffusion, Adami "
            "walls, alpha 0.02", kernel="lucy", h_over_dx=1.3, alpha=0.02, cfl=0.25, mach=0.1,
            walls="lj+adami", integrator="pc", diffusion="fourtakas", delta=0.1, pair="wcsph"),
+    Scheme(name="pc-ddt-wendland", summary="pc-ddt with the Wendland C2 kernel at h/dx 2",
+           kernel="wendland", h_over_dx=2.0, alpha=0.02, cfl=0.25, mach=0.1, walls="lj+adami",
+           integrator="pc", diffusion="fourtakas", delta=0.1, pair="wcsph"),
 )}
 
 DEFAULT_SCHEME = "stock"
