@@ -15,48 +15,41 @@ parses everything.
 from __future__ import annotations
 
 import ctypes
-import os
 from pathlib import Path
 
 import numpy as np
+
+from seawall.io.native import NativeLibrary
 
 LIBRARY = Path(__file__).with_name("_dumpparse.so")
 ENV = "SEAWALL_DUMP_PARSER"
 """``SEAWALL_DUMP_PARSER=numpy``: parse with numpy.loadtxt only (the reference path)."""
 
-_lib = None
-_loaded = False
 
-
-def _load():
-    global _lib, _loaded
-    if _loaded:
-        return _lib
-    _loaded = True
-    if os.environ.get(ENV, "").lower() == "numpy" or not LIBRARY.is_file():
-        return None
-    try:
-        lib = ctypes.CDLL(str(LIBRARY))
-    except OSError:
-        return None
+def _declare(lib) -> None:
+    """The prototypes of the library's functions."""
     fn = lib.sw_parse_frames
     i64p = ctypes.POINTER(ctypes.c_int64)
     fn.argtypes = [ctypes.c_char_p, i64p, i64p, i64p, ctypes.c_int64, ctypes.c_int,
                    ctypes.POINTER(ctypes.c_int), ctypes.c_int, ctypes.POINTER(ctypes.c_double)]
     fn.restype = ctypes.c_int64
-    _lib = lib
-    return _lib
+
+
+_LIB = NativeLibrary(LIBRARY, ENV, _declare)
+
+
+def _load():
+    return _LIB.load()
 
 
 def available() -> bool:
     """True if the C parser is built and not switched off (``SEAWALL_DUMP_PARSER=numpy``)."""
-    return _load() is not None
+    return _LIB.available()
 
 
 def reset() -> None:
     """Look for the library (and at SEAWALL_DUMP_PARSER) again at the next call."""
-    global _lib, _loaded
-    _lib, _loaded = None, False
+    _LIB.reset()
 
 
 def column_map(nfields: int, usecols) -> np.ndarray | None:

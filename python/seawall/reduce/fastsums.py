@@ -14,30 +14,19 @@ computes the sums with numpy, as it does for the other kernels.
 from __future__ import annotations
 
 import ctypes
-import os
 from pathlib import Path
 
 import numpy as np
+
+from seawall.io.native import NativeLibrary
 
 LIBRARY = Path(__file__).with_name("_wallsums.so")
 ENV = "SEAWALL_WALL_SUMS"
 """``SEAWALL_WALL_SUMS=numpy``: WallPressure's numpy code only (the reference path)."""
 
-_lib = None
-_loaded = False
 
-
-def _load():
-    global _lib, _loaded
-    if _loaded:
-        return _lib
-    _loaded = True
-    if os.environ.get(ENV, "").lower() == "numpy" or not LIBRARY.is_file():
-        return None
-    try:
-        lib = ctypes.CDLL(str(LIBRARY))
-    except OSError:
-        return None
+def _declare(lib) -> None:
+    """The prototypes of the library's functions."""
     d, i64 = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int64)
     fn = lib.sw_wall_sums_lucy
     fn.argtypes = [ctypes.c_int64, i64, d, d, d, d, ctypes.c_int64, d, ctypes.c_double,
@@ -49,19 +38,23 @@ def _load():
                    ctypes.c_double, ctypes.c_double, ctypes.c_double, i64, i64, d, d, d, i64,
                    i64, d, d, d, i64]
     fn.restype = ctypes.c_int64
-    _lib = lib
-    return _lib
+
+
+_LIB = NativeLibrary(LIBRARY, ENV, _declare)
+
+
+def _load():
+    return _LIB.load()
 
 
 def available() -> bool:
     """True if the C loop is built and not switched off (``SEAWALL_WALL_SUMS=numpy``)."""
-    return _load() is not None
+    return _LIB.available()
 
 
 def reset() -> None:
     """Look for the library (and at SEAWALL_WALL_SUMS) again at the next call."""
-    global _lib, _loaded
-    _lib, _loaded = None, False
+    _LIB.reset()
 
 
 def _f64(a) -> np.ndarray:
