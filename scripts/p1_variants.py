@@ -45,15 +45,19 @@ def main(argv=None) -> int:
     ap.add_argument("--scheme", choices=tuple(SCHEMES), default="pc-ddt")
     ap.add_argument("--variant", nargs="+", action="append", metavar="NAME FIELD=VALUE",
                     help="a variant: its name, then the scene fields it sets (repeatable)")
+    ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                    help="a scene field for every variant, e.g. geometry.wall_height=2.4")
     ap.add_argument("--out", type=Path, default=repo_root() / "runs" / "p1_variants")
     ap.add_argument("--results", type=Path)
     args = ap.parse_args(argv)
     variants = VARIANTS if not args.variant else {
         v[0]: {f: _value(x) for f, _, x in (item.partition("=") for item in v[1:])}
         for v in args.variant}
+    common = {f: _value(x) for f, _, x in (item.partition("=") for item in args.set)}
     rows = []
     for name, changes in variants.items():
         base = case_scene("p1", "dambreak_buchner", args.size, scheme=args.scheme)
+        base = base.replace(common) if common else base
         scene = base.replace(changes) if changes else base
         h = scene.resolution.h_over_dx * scene.resolution.dx
         scene = scene.replace({"output.probe_band": 2.0 * h + scene.resolution.dx})
@@ -72,6 +76,7 @@ def main(argv=None) -> int:
                                f"p1_variants_{args.size}.md")
     lines = [f"# Buchner P1 with scheme {args.scheme}: variants ({args.size} size)", "",
              f"`scripts/p1_variants.py --size {args.size} --scheme {args.scheme}"
+             + "".join(f" --set {item}" for item in args.set)
              + "".join(f" --variant '{n}' " + " ".join(f"{k}={v}" for k, v in c.items())
                        for n, c in variants.items() if args.variant) + "` "
              f"({time.strftime('%Y-%m-%d %H:%M')}), dx = {SIZES[args.size]['p1'][0]} m, one "
