@@ -13,21 +13,14 @@ import pytest
 from seawall.io import fastparse
 from seawall.io.dump import DumpCorruptError, LammpsDump
 from testkit import DATA
+from testkit.native import restore_native, switch_native
 
 
 @pytest.fixture
 def parser(monkeypatch):
     """Switch between the C parser ("c") and loadtxt alone ("numpy")."""
-    def use(mode):
-        if mode == "numpy":
-            monkeypatch.setenv(fastparse.ENV, "numpy")
-        else:
-            monkeypatch.delenv(fastparse.ENV, raising=False)
-        fastparse.reset()
-        assert fastparse.available() == (mode == "c")
-    yield use
-    monkeypatch.delenv(fastparse.ENV, raising=False)
-    fastparse.reset()
+    yield lambda mode: switch_native(monkeypatch, fastparse, mode)
+    restore_native(monkeypatch, fastparse)
 
 
 def test_the_library_is_built():

@@ -19,6 +19,7 @@ from seawall.reduce.wall_pressure import WallPressure
 from seawall.scene.geometry import BOUNDARY, WALL_LAYER
 from testkit import DATA
 from testkit.dumps import PARAMS, concat, lattice, probe_heights, write_dump
+from testkit.native import restore_native, switch_native
 
 P = PARAMS
 FIELDS = ("step", "n_particles", "kernel_sum", "wall_kernel_sum", "n_neighbours", "valid",
@@ -30,16 +31,8 @@ FIELDS = ("step", "n_particles", "kernel_sum", "wall_kernel_sum", "n_neighbours"
 @pytest.fixture
 def sums(monkeypatch):
     """Switch WallPressure's sums between the C loops ("c") and numpy ("numpy")."""
-    def use(mode):
-        if mode == "numpy":
-            monkeypatch.setenv(fastsums.ENV, "numpy")
-        else:
-            monkeypatch.delenv(fastsums.ENV, raising=False)
-        fastsums.reset()
-        assert fastsums.available() == (mode == "c")
-    yield use
-    monkeypatch.delenv(fastsums.ENV, raising=False)
-    fastsums.reset()
+    yield lambda mode: switch_native(monkeypatch, fastsums, mode)
+    restore_native(monkeypatch, fastsums)
 
 
 def test_the_library_is_built():

@@ -36,20 +36,11 @@ def _declare(lib) -> None:
 
 
 _LIB = NativeLibrary(LIBRARY, ENV, _declare)
-
-
-def _load():
-    return _LIB.load()
-
-
-def available() -> bool:
-    """True if the C parser is built and not switched off (``SEAWALL_DUMP_PARSER=numpy``)."""
-    return _LIB.available()
-
-
-def reset() -> None:
-    """Look for the library (and at SEAWALL_DUMP_PARSER) again at the next call."""
-    _LIB.reset()
+_load = _LIB.load
+available = _LIB.available
+"""True if the C parser is built and not switched off."""
+reset = _LIB.reset
+"""Look for the library (and at the switch) again at the next call."""
 
 
 def column_map(nfields: int, usecols) -> np.ndarray | None:

@@ -41,20 +41,11 @@ def _declare(lib) -> None:
 
 
 _LIB = NativeLibrary(LIBRARY, ENV, _declare)
-
-
-def _load():
-    return _LIB.load()
-
-
-def available() -> bool:
-    """True if the C loop is built and not switched off (``SEAWALL_WALL_SUMS=numpy``)."""
-    return _LIB.available()
-
-
-def reset() -> None:
-    """Look for the library (and at SEAWALL_WALL_SUMS) again at the next call."""
-    _LIB.reset()
+_load = _LIB.load
+available = _LIB.available
+"""True if the C loop is built and not switched off."""
+reset = _LIB.reset
+"""Look for the library (and at the switch) again at the next call."""
 
 
 def _f64(a) -> np.ndarray:
