@@ -22,6 +22,7 @@ from pathlib import Path
 from seawall.run.runtime import repo_root
 from seawall.scene import derived
 from seawall.scene.schemes import SCHEMES
+from seawall.studies.harness import scene_changes
 from seawall.studies.validation.common import SIZES, case_scene, tprefix
 from seawall.studies.validation.flume import flume_case
 
@@ -79,12 +80,7 @@ def _variant(args, scheme: str, treatment: str, mach: float) -> tuple:
                "fluid.mach": mach}
     if args.t_end:
         changes["time.t_end"] = args.t_end
-    for item in args.set:
-        field, _, value = item.partition("=")
-        try:
-            changes[field] = float(value)
-        except ValueError:
-            changes[field] = value
+    changes.update(scene_changes(args.set))
     scene = case_scene("flume", "flume_biesel", "ci").replace(changes)
     tag = "".join(f"_{item.rpartition('.')[2]}" for item in args.set).replace("=", "")
     out = args.out / f"{scheme}_{treatment.replace('+', '_')}_mach{mach:g}{tag}"

@@ -19,6 +19,7 @@ from pathlib import Path
 from seawall.run.runtime import repo_root
 from seawall.scene import derived
 from seawall.scene.schemes import SCHEMES
+from seawall.studies.harness import scene_changes
 from seawall.studies.validation.common import SIZES, case_scene, tprefix
 from seawall.studies.validation.dambreak import p1_case
 
@@ -30,13 +31,6 @@ VARIANTS = {
     "CFL 0.1": {"time.cfl": 0.1},
 }
 ESTIMATOR = "Shepard, 0 h from the face"
-
-
-def _value(text: str) -> float | str:
-    try:
-        return float(text)
-    except ValueError:
-        return text
 
 
 def main(argv=None) -> int:
@@ -51,9 +45,9 @@ def main(argv=None) -> int:
     ap.add_argument("--results", type=Path)
     args = ap.parse_args(argv)
     variants = VARIANTS if not args.variant else {
-        v[0]: {f: _value(x) for f, _, x in (item.partition("=") for item in v[1:])}
+        v[0]: scene_changes(v[1:])
         for v in args.variant}
-    common = {f: _value(x) for f, _, x in (item.partition("=") for item in args.set)}
+    common = scene_changes(args.set)
     rows = []
     for name, changes in variants.items():
         base = case_scene("p1", "dambreak_buchner", args.size, scheme=args.scheme)

@@ -92,3 +92,10 @@ def test_running_mean_full_windows():
     p[3] = np.nan
     m = H.running_mean(t, p, 1.0, full_windows=True, min_finite=1.0)
     assert np.isnan(m[2]) and np.isnan(m[3]) and np.isfinite(m[[0, 1, 4, 5, 6]]).all()
+
+
+def test_scene_changes_reads_numbers_as_floats_and_keeps_words():
+    got = H.scene_changes(["resolution.kernel=wendland", "resolution.h_over_dx=2",
+                           "geometry.wall_height=2.4"])
+    assert got == {"resolution.kernel": "wendland", "resolution.h_over_dx": 2.0,
+                   "geometry.wall_height": 2.4}

@@ -23,7 +23,7 @@ from seawall.run.guards import GuardError, parse_guard
 from seawall.run.lammps import LammpsError
 from seawall.scene import Scene
 
-__all__ = ["CaseReport", "Metric", "Outcome", "run_case", "running_mean"]
+__all__ = ["CaseReport", "Metric", "Outcome", "run_case", "running_mean", "scene_changes"]
 
 
 @dataclass(frozen=True)
@@ -183,3 +183,16 @@ def running_mean(t: np.ndarray, p: np.ndarray, width: float, *, full_windows: bo
     count, total = conv(wet.astype(float)), conv(np.where(wet, p, 0.0))
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(count >= min_finite * n, total / count, np.nan)
+
+
+def scene_changes(items) -> dict[str, float | str]:
+    """``FIELD=VALUE`` strings (a study script's --set) -> Scene.replace changes; a value that
+    reads as a number is a float."""
+    changes: dict[str, float | str] = {}
+    for item in items:
+        field_name, _, value = item.partition("=")
+        try:
+            changes[field_name] = float(value)
+        except ValueError:
+            changes[field_name] = value
+    return changes
