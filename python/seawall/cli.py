@@ -138,13 +138,16 @@ def cmd_validate(args) -> int:
 
 def cmd_bench(args) -> int:
     if args.what == "envelope":
-        from seawall.studies.envelope import envelope
+        from seawall.studies.envelope import envelope, stable_courant
 
-        csv_path, png, cells = envelope(args.out or "runs/envelope", workers=args.workers)
+        csv_path, png, cells = envelope(args.out or "runs/envelope", workers=args.workers,
+                                        scheme=args.scheme)
         for c in cells:
             print(f"{c.parameter:17s} {c.value:6g}  {c.status:9s} t = {c.time:6.2f} s  "
-                  f"max |v| = {c.max_speed:6.3g} m/s  rho in [{c.rho_min:.5g}, {c.rho_max:.5g}]"
-                  f"  {c.detail}")
+                  f"c0 dt/h = {c.c0_dt_over_h:.3f}  max |v| = {c.max_speed:6.3g} m/s  "
+                  f"rho in [{c.rho_min:.5g}, {c.rho_max:.5g}]  {c.detail}")
+        ok, bad = stable_courant(cells)
+        print(f"largest stable c0 dt/h of the CFL sweep {ok:.3f}, smallest stopped {bad:.3f}")
         print(f"csv: {csv_path}\nmap: {png}")
     elif args.what == "perf":
         from seawall.studies.perf import SIZES, perf, record_measured
@@ -342,6 +345,9 @@ def _add_bench(sub):
     bench.add_argument("--dx", type=float, help="schemes: particle spacing of the paper scene "
                        "[m] (default 0.1)")
     bench.add_argument("--np", type=int, help="schemes: MPI ranks (default 2)")
+    bench.add_argument("--scheme", choices=tuple(SCHEMES),
+                       help="envelope: run every cell with this scheme (default: the paper "
+                       "scene's)")
     bench.add_argument("--out", help="output directory (default runs/<what>)")
     bench.add_argument("--workers", type=int, default=2, help="runs at once (1 rank each)")
     bench.add_argument("--results", help="perf: where perf.md/perf.json go (default --out)")

@@ -31,8 +31,30 @@ def test_the_map_draws_stable_and_stopped_cells(tmp_path):
              E.Cell("cfl", 0.5, "speed", 0.05, nan, nan, nan, nan, nan, nan, nan, "|v| = 90", 1.0),
              E.Cell("mach", 0.1, "stable", 8.0, 20.0, 900.0, 1100.0, 1.0, 0.5, 0.004, 0.03, "",
                     1.0)]
-    png = E.plot_envelope(cells, tmp_path / "map.png", 8.0)
+    png = E.plot_envelope(cells, tmp_path / "map.png", "envelope, first 8 s")
     assert png.stat().st_size > 5000
+
+
+def test_a_scheme_sets_the_baseline_and_every_cell():
+    """With --scheme the baseline's CFL and Mach numbers are the scheme's, and every cell runs
+    that scheme; the swept value still wins over it."""
+    from seawall.scene.schemes import scheme
+
+    s = scheme("pc-ddt-wendland")
+    assert E.baseline("pc-ddt-wendland")["cfl"] == s.cfl != E.baseline()["cfl"]
+    cell = E.cell_scene("cfl", 0.4, scheme="pc-ddt-wendland")
+    assert (cell.scheme.name, cell.time.cfl, cell.fluid.alpha) == ("pc-ddt-wendland", 0.4, s.alpha)
+    assert E.cell_scene("omega", 5.0, scheme="pc-ddt-wendland").time.cfl == s.cfl
+
+
+def test_the_stable_courant_number_of_the_cfl_sweep():
+    nan = math.nan
+    row = [E.Cell("cfl", v, st, 8.0, nan, nan, nan, nan, nan, nan, nan, "", 1.0, k)
+           for v, st, k in ((0.25, "stable", 0.227), (0.3, "stable", 0.273),
+                            (0.4, "noise", 0.364), (0.5, "speed", 0.455))]
+    other = E.Cell("mach", 0.2, "noise", 1.0, nan, nan, nan, nan, nan, nan, nan, "", 1.0, 0.9)
+    assert E.stable_courant(row + [other]) == (0.273, 0.364)
+    assert all(math.isnan(x) for x in E.stable_courant([other]))
 
 
 def test_noise_excess_removes_the_hydrostatic_part():

@@ -1,8 +1,9 @@
-"""Stability envelope of the paper scene: `seawall bench envelope`.
+"""Stability envelope of the paper scene: `seawall bench envelope [--scheme NAME]`.
 
 One-at-a-time sweeps around a coarse baseline of the paper scene (dx = 0.2 m, the first
-T_END s of the paddle law): paddle amplitude 0.5x..2x the paper's, omega 5..15 rad/s, three dx
-levels, CFL from 0.1 to beyond the limit, Mach 0.05..0.2. Each cell is a real run with the run
+T_END s of the paddle law, the scene's scheme or another one): paddle amplitude 0.5x..2x the
+paper's, omega 5..15 rad/s, three dx levels, CFL from 0.1 to beyond the limit, Mach
+0.05..0.2; the CFL and Mach of the baseline are the scheme's. Each cell is a real run with the run
 guard (fix sph/guard) on: it is either stable, with its peak speed, density range, the atom
 count kept (mass), the kinetic energy at the end over its peak and the density noise (peak
 rms of rho/rho0 - 1 over the fluid, also above the hydrostatic part in units of the design
@@ -33,10 +34,24 @@ SWEEPS = {
     "amplitude_factor": [0.5, 1.0, 1.5, 2.0],
     "omega": [5.0, 10.0, 15.0],
     "dx": [0.2, 0.14, 0.1],
-    "cfl": [0.1, 0.15, 0.2, 0.3, 0.5],
+    "cfl": [0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5],
     "mach": [0.05, 0.1, 0.2],
 }
-BASELINE = {"amplitude_factor": 1.0, "omega": 10.0, "dx": BASE_DX, "cfl": 0.1, "mach": 0.1}
+BASELINE = {"amplitude_factor": 1.0, "omega": 10.0, "dx": BASE_DX}
+"""The baseline's scene values; its CFL and Mach numbers come from the scheme (baseline())."""
+
+
+def paper_scene(scheme: str | None = None) -> Scene:
+    """inputs/scenes/seawall_paper.toml, with `scheme` (None: the scene's own)."""
+    scene = load_scene(repo_root() / "inputs" / "scenes" / "seawall_paper.toml")
+    return scene if scheme is None else scene.replace({"scheme.name": scheme})
+
+
+def baseline(scheme: str | None = None) -> dict[str, float]:
+    """The baseline cell's parameters with `scheme` (None: the paper scene's own)."""
+    s = paper_scene(scheme)
+    return {**BASELINE, "cfl": s.time.cfl, "mach": s.fluid.mach}
+
 
 @dataclass(frozen=True)
 class Cell:
@@ -54,12 +69,13 @@ class Cell:
     noise_excess_mach: float  # (noise_peak - g y_swl / c0^2) / design Mach [-]
     detail: str
     wall_time: float         # s
+    c0_dt_over_h: float = math.nan  # the cell's acoustic Courant number c0 dt / h [-]
 
 
-def cell_scene(parameter: str, value: float, t_end: float = T_END) -> Scene:
-    p = {**BASELINE, parameter: value}
-    scene = load_scene(repo_root() / "inputs" / "scenes" / "seawall_paper.toml")
-    return scene.replace({
+def cell_scene(parameter: str, value: float, t_end: float = T_END,
+               scheme: str | None = None) -> Scene:
+    p = {**baseline(scheme), parameter: value}
+    return paper_scene(scheme).replace({
         "resolution.dx": p["dx"], "time.t_end": t_end, "time.cfl": p["cfl"],
         "fluid.mach": p["mach"], "paddle.amplitude": PAPER_A * p["amplitude_factor"],
         "paddle.omega": p["omega"], "output.snapshot_interval": 0.0,
@@ -69,16 +85,19 @@ def cell_scene(parameter: str, value: float, t_end: float = T_END) -> Scene:
         "guard.speed_over_c0": 0.5})
 
 
-def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END) -> Cell:
+def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END,
+             scheme: str | None = None) -> Cell:
     """Run one cell in out_dir/<parameter>_<value>: stable, with the guard's summary and the
     thermo's atoms and kinetic energy, or stopped, with the guard's cause."""
-    scene = cell_scene(parameter, value, t_end)
+    scene = cell_scene(parameter, value, t_end, scheme)
+    d = derived(scene)
+    courant = d["c0"] * d["dt"] / d["h"]
     run_dir = out_dir / f"{parameter}_{value:g}"
     nan = math.nan
     out = run_case(scene, run_dir)
     if not out.ok:
         return Cell(parameter, value, out.status, out.t_reached, nan, nan, nan, nan, nan, nan,
-                    nan, out.detail, out.wall_time)
+                    nan, out.detail, out.wall_time, courant)
     log = (run_dir / LOG).read_text()
     seen = guard_summary(log)
     thermo = parse_thermo(log)[-1]
@@ -87,7 +106,7 @@ def run_cell(parameter: str, value: float, out_dir: Path, t_end: float = T_END) 
                                        seen.noise_peak) if seen else (nan,) * 4)
     return Cell(parameter, value, "stable", float(thermo["Time"][-1]), speed, rho_min, rho_max,
                 atoms[-1] / atoms[0], ke[-1] / max(ke), noise, noise_excess(scene, noise), "",
-                out.wall_time)
+                out.wall_time, courant)
 
 
 def noise_excess(scene: Scene, rms: float) -> float:
@@ -97,25 +116,41 @@ def noise_excess(scene: Scene, rms: float) -> float:
 
 
 def envelope(out_dir: Path | str = "runs/envelope", *, workers: int = 2,
-             t_end: float = T_END, sweeps: dict | None = None) -> tuple[Path, Path, list[Cell]]:
-    """Run every cell (baseline once), write envelope.csv and envelope.png into out_dir."""
+             t_end: float = T_END, sweeps: dict | None = None,
+             scheme: str | None = None) -> tuple[Path, Path, list[Cell]]:
+    """Run every cell (baseline once) with `scheme` (None: the paper scene's own), write
+    envelope.csv and envelope.png into out_dir."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     sweeps = SWEEPS if sweeps is None else sweeps
+    base_p = baseline(scheme)
+    sweeps = {p: sorted(set(values) | {base_p[p]}) for p, values in sweeps.items()}
     jobs = [(p, v) for p, values in sweeps.items() for v in values
-            if v != BASELINE[p] or p == "amplitude_factor"]  # the baseline once
+            if v != base_p[p] or p == "amplitude_factor"]  # the baseline once
     with ThreadPoolExecutor(max_workers=workers) as pool:
-        cells = list(pool.map(lambda job: run_cell(job[0], job[1], out_dir, t_end), jobs))
+        cells = list(pool.map(lambda job: run_cell(job[0], job[1], out_dir, t_end, scheme),
+                              jobs))
     base = next(c for c in cells if c.parameter == "amplitude_factor" and c.value == 1.0)
     for p in sweeps:
-        if p != "amplitude_factor" and BASELINE[p] in sweeps[p]:
-            cells.append(Cell(**{**asdict(base), "parameter": p, "value": BASELINE[p]}))
+        if p != "amplitude_factor":
+            cells.append(Cell(**{**asdict(base), "parameter": p, "value": base_p[p]}))
     cells.sort(key=lambda c: (list(sweeps).index(c.parameter), c.value))
     csv_path = write_csv(out_dir / "envelope.csv", cells)
-    return csv_path, plot_envelope(cells, out_dir / "envelope.png", t_end), cells
+    title = (f"Stability envelope, paper scene, scheme {scheme or paper_scene().scheme.name}, first "
+             f"{t_end:g} s (baseline dx {BASE_DX} m, CFL {base_p['cfl']:g}, Mach "
+             f"{base_p['mach']:g}, A {PAPER_A} m, omega {base_p['omega']:g} rad/s)")
+    return csv_path, plot_envelope(cells, out_dir / "envelope.png", title), cells
 
 
-def plot_envelope(cells: list[Cell], path: Path, t_end: float) -> Path:
+def stable_courant(cells: list[Cell]) -> tuple[float, float]:
+    """The CFL sweep's largest stable c0 dt / h and the smallest stopped one (NaN if none)."""
+    row = [c for c in cells if c.parameter == "cfl"]
+    ok = [c.c0_dt_over_h for c in row if c.status == "stable"]
+    bad = [c.c0_dt_over_h for c in row if c.status != "stable"]
+    return max(ok, default=math.nan), min(bad, default=math.nan)
+
+
+def plot_envelope(cells: list[Cell], path: Path, title: str) -> Path:
     import matplotlib.pyplot as plt
 
     params = list(dict.fromkeys(c.parameter for c in cells))
@@ -134,9 +169,7 @@ def plot_envelope(cells: list[Cell], path: Path, t_end: float) -> Path:
         ax.set_yticks([])
         ax.set_xticks([])
         ax.set_ylabel(p, rotation=0, ha="right", va="center", fontsize=8)
-    axes[0].set_title(f"Stability envelope, paper scene, first {t_end:g} s "
-                      f"(baseline dx {BASE_DX} m, CFL 0.1, Mach 0.1, A 0.5 m, omega 10 rad/s)",
-                      fontsize=8)
+    axes[0].set_title(title, fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
