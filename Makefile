@@ -47,7 +47,7 @@ $(WALLSUMS): python/seawall/reduce/_wallsums.c
 # tests that check MPI alone: two ranks that busy-poll beside other work crawl
 TEST_WORKERS ?= 2
 test: setup foam-setup
-	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile -m "not slow and not mpi"
+	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder -m "not slow and not mpi"
 	$(PY) -m pytest -m "mpi and not slow"
 
 # OpenFOAM v1912 (optional: `seawall foam` and its tests, which skip without it): installed

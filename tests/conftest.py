@@ -13,6 +13,13 @@ from seawall.scene import Scene, load_scene, scene_from_dict
 from testkit import SCENES
 
 
+def pytest_collection_modifyitems(items):
+    """The modules marked ``heavy`` first (a stable sort): `make test` hands whole files to its
+    workers in collection order (--dist loadfile --no-loadscope-reorder), and a long file
+    started last keeps one worker running alone."""
+    items.sort(key=lambda item: item.get_closest_marker("heavy") is None)
+
+
 @pytest.fixture(autouse=True)
 def _one_rank_unless_marked_mpi(request, monkeypatch):
     if request.node.get_closest_marker("mpi") is not None:

@@ -19,6 +19,8 @@ from seawall.run.wave_vars import lammps_vars
 from seawall.scene import derived, load_scene
 from testkit import SCENES
 
+pytestmark = pytest.mark.heavy
+
 
 def read_resolved(path: Path) -> dict[str, str]:
     pairs = (line.split(None, 1) for line in path.read_text().splitlines() if line.strip())

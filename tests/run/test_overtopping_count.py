@@ -19,6 +19,8 @@ from seawall.run.wave_vars import lammps_vars
 from seawall.scene import derived, load_scene
 from testkit import ROOT, SCENES
 
+pytestmark = pytest.mark.heavy
+
 # seawall_small (crest 0.3 m above still water) with a 2 cm freeboard and a stroke of 0.15 m
 LOW_CREST = {"geometry.wall_height": 0.32, "paddle.amplitude": 0.15, "paddle.omega": 6.0,
              "resolution.dx": 0.03, "time.t_end": 4.0, "output.restart_interval": 0.0,

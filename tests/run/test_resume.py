@@ -32,6 +32,8 @@ from seawall.scene import derived, load_scene
 from testkit import SCENES
 from testkit.dumps import lattice, write_dump
 
+pytestmark = pytest.mark.heavy
+
 SMALL = SCENES / "seawall_small.toml"
 T_END, RESTART_DT, T_KILL = 1.5, 0.25, 0.9  # s: killed at 60 %, restarts at 0.25, 0.5, 0.75
 

@@ -47,6 +47,21 @@ def test_a_scheme_sets_the_baseline_and_every_cell():
     assert E.cell_scene("omega", 5.0, scheme="pc-ddt-wendland").time.cfl == s.cfl
 
 
+def test_the_csv_reads_back_into_cells(tmp_path):
+    from seawall.studies.report import write_csv
+
+    nan = math.nan
+    cells = [E.Cell("cfl", 0.4, "stable", 8.0, 16.2, 975.1, 1020.7, 1.0, 0.33, 0.0024, 0.006,
+                    "", 18.3, 0.364),
+             E.Cell("cfl", 0.5, "density", 8.0, nan, nan, nan, nan, nan, nan, nan,
+                    "rho = 463 outside [500, 1500]", 16.2, 0.455)]
+    back = E.read_cells(write_csv(tmp_path / "envelope.csv", cells))
+    assert back[0] == cells[0]
+    assert (back[1].status, back[1].detail, back[1].c0_dt_over_h) == ("density", cells[1].detail,
+                                                                      0.455)
+    assert math.isnan(back[1].max_speed)
+
+
 def test_the_stable_courant_number_of_the_cfl_sweep():
     nan = math.nan
     row = [E.Cell("cfl", v, st, 8.0, nan, nan, nan, nan, nan, nan, nan, "", 1.0, k)

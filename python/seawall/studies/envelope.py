@@ -136,10 +136,21 @@ def envelope(out_dir: Path | str = "runs/envelope", *, workers: int = 2,
             cells.append(Cell(**{**asdict(base), "parameter": p, "value": base_p[p]}))
     cells.sort(key=lambda c: (list(sweeps).index(c.parameter), c.value))
     csv_path = write_csv(out_dir / "envelope.csv", cells)
-    title = (f"Stability envelope, paper scene, scheme {scheme or paper_scene().scheme.name}, first "
-             f"{t_end:g} s (baseline dx {BASE_DX} m, CFL {base_p['cfl']:g}, Mach "
+    title = (f"Stability envelope, paper scene, scheme {scheme or paper_scene().scheme.name}, "
+             f"first {t_end:g} s\n(baseline dx {BASE_DX} m, CFL {base_p['cfl']:g}, Mach "
              f"{base_p['mach']:g}, A {PAPER_A} m, omega {base_p['omega']:g} rad/s)")
     return csv_path, plot_envelope(cells, out_dir / "envelope.png", title), cells
+
+
+def read_cells(path: Path | str) -> list[Cell]:
+    """The cells of an envelope.csv (write_csv's format; empty fields are NaN)."""
+    import csv
+
+    text = {"parameter", "status", "detail"}
+    with open(path, newline="") as f:
+        return [Cell(**{k: v if k in text else float(v) if v else math.nan
+                        for k, v in row.items() if k in Cell.__dataclass_fields__})
+                for row in csv.DictReader(f)]
 
 
 def stable_courant(cells: list[Cell]) -> tuple[float, float]:
@@ -154,22 +165,25 @@ def plot_envelope(cells: list[Cell], path: Path, title: str) -> Path:
     import matplotlib.pyplot as plt
 
     params = list(dict.fromkeys(c.parameter for c in cells))
-    fig, axes = plt.subplots(len(params), 1, figsize=(7, 1.3 * len(params) + 0.8))
+    width = max(sum(c.parameter == p for c in cells) for p in params)
+    fig, axes = plt.subplots(len(params), 1, figsize=(1.45 * width + 1.2,
+                                                      1.3 * len(params) + 0.9))
     for ax, p in zip(axes, params):
         row = [c for c in cells if c.parameter == p]
         for k, c in enumerate(row):
             ok = c.status == "stable"
             ax.add_patch(plt.Rectangle((k, 0), 0.95, 1, color="#7fc97f" if ok else "#f0027f"))
-            text = (f"{c.value:g}\nstable, |v| {c.max_speed:.0f} m/s\n"
+            head = f"{p} {c.value:g}\nc0 dt/h {c.c0_dt_over_h:.3f}"
+            text = (f"{head}\nstable\n|v| {c.max_speed:.0f} m/s\n"
                     f"noise {c.noise_excess_mach:.2f} Ma" if ok else
-                    f"{c.value:g}\n{c.status} at {c.time:.2f} s")
+                    f"{head}\n{c.status}\nat {c.time:.2f} s")
             ax.text(k + 0.47, 0.5, text, ha="center", va="center", fontsize=7)
-        ax.set_xlim(0, max(len(r) for r in [row]) + 0.05)
+        ax.set_xlim(0, width + 0.05)
         ax.set_ylim(0, 1)
         ax.set_yticks([])
         ax.set_xticks([])
         ax.set_ylabel(p, rotation=0, ha="right", va="center", fontsize=8)
-    axes[0].set_title(title, fontsize=8)
+    fig.suptitle(title, fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

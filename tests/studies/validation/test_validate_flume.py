@@ -7,6 +7,8 @@ import pytest
 
 from testkit.validation import check_outputs, ci_case
 
+pytestmark = pytest.mark.heavy
+
 
 @pytest.fixture(scope="module")
 def ci(tmp_path_factory):

@@ -10,6 +10,8 @@ import pytest
 
 from testkit.validation import check_outputs, ci_cases, metric
 
+pytestmark = pytest.mark.heavy
+
 
 @pytest.fixture(scope="module")
 def ci(tmp_path_factory):

@@ -9,6 +9,7 @@ import pytest
 from seawall.studies.metrics import decourcy_reference
 from testkit.validation import check_outputs, ci_case, metric
 
+pytestmark = pytest.mark.heavy
 
 
 @pytest.fixture(scope="module")
