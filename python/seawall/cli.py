@@ -169,7 +169,9 @@ def cmd_bench(args) -> int:
         from seawall.studies.schemes import compare
 
         path = compare(args.dx or 0.1, out_dir=args.out or "runs/schemes",
-                       results=args.results or "results/scheme", ranks=args.np or 2)
+                       results=args.results or "results/scheme", ranks=args.np or 2,
+                       t_end=args.t_end, **({"schemes": tuple(args.schemes)} if args.schemes
+                                            else {}))
         print(f"report: {path}")
     elif args.what == "tradeoff":
         from seawall.studies.tradeoff import tradeoff
@@ -348,6 +350,10 @@ def _add_bench(sub):
     bench.add_argument("--scheme", choices=tuple(SCHEMES),
                        help="envelope: run every cell with this scheme (default: the paper "
                        "scene's)")
+    bench.add_argument("--schemes", nargs="+", choices=tuple(SCHEMES),
+                       help="schemes: the schemes compared (default paper pc-ddt)")
+    bench.add_argument("--t-end", type=float, help="schemes: stop each run there [s] (a cost "
+                       "probe: the report extrapolates the loop's rate to the whole run)")
     bench.add_argument("--out", help="output directory (default runs/<what>)")
     bench.add_argument("--workers", type=int, default=2, help="runs at once (1 rank each)")
     bench.add_argument("--results", help="perf: where perf.md/perf.json go (default --out)")

@@ -24,3 +24,43 @@ def test_noise_counts_wet_samples_after_the_start_only():
     p[::3, 1] = np.nan  # a probe that keeps falling dry
     assert noise(t, p) < 1e-6  # the start-up ringing before 5 s does not count
     assert np.isnan(noise(t, np.full((t.size, 2), np.nan)))
+
+
+def _probe_run(steps_per_s: dict):
+    """A run_case stand-in: writes a log whose one run made 1000 steps at the scheme's rate."""
+    from seawall.studies.harness import Outcome
+
+    def run(scene, run_dir):
+        run_dir.mkdir(parents=True)
+        loop = 1000 / steps_per_s[scene.scheme.name]
+        (run_dir / "log.lammps").write_text(
+            f"Loop time of {loop} on 2 procs for 1000 steps with 500 atoms\n")
+        return Outcome("ok", scene.time.t_end, "", loop + 2.0)
+
+    return run
+
+
+def test_a_cost_probe_extrapolates_the_loop_rate_to_the_whole_run(monkeypatch, tmp_path):
+    """With t_end the scheme runs only that long, and the report gives the whole run (the
+    scene's own t_end) at the probe's loop rate, and each scheme's speed-up on the first."""
+    from seawall.scene import derived
+    from seawall.studies import schemes as S
+
+    monkeypatch.setattr(S, "run_case", _probe_run({"stock": 50.0, "pc-ddt": 40.0}))
+    base = S.load_scene(S.scene_file("seawall_paper")).replace({"resolution.dx": 0.2})
+    rep = S.run_scheme(base, "pc-ddt", tmp_path, t_end=0.2)
+    v = rep.values()
+    n_whole = derived(base.replace({"scheme.name": "pc-ddt"}))["n_steps"]
+    assert v["steps"] == derived(base.replace({"scheme.name": "pc-ddt", "time.t_end": 0.2}))[
+        "n_steps"]
+    assert v["loop rate"] == pytest.approx(40.0)
+    assert v["the whole run at this rate (the first seconds' rate: a lower bound)"] == (
+        pytest.approx(n_whole / 40.0 / 60.0))
+    doc = S.compare(0.2, out_dir=tmp_path / "runs", results=tmp_path / "res", ranks=2,
+                    schemes=("stock", "pc-ddt"), t_end=0.2)
+    assert doc.name == "paper_scene_dx0.2_t0.2.md"
+    text = doc.read_text()
+    n_stock = derived(base.replace({"scheme.name": "stock"}))["n_steps"]
+    ratio = (n_stock / 50.0) / (n_whole / 40.0)
+    assert f"| `pc-ddt` | {n_whole / 40.0 / 60.0:.0f} | {ratio:.2f} |" in text
+    assert "--t-end 0.2 --schemes stock pc-ddt --np 2" in text

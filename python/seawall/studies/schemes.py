@@ -9,7 +9,8 @@ what a scheme changes in the answers an engineer reads:
   keeps the waves' own pressure, which changes over seconds);
 - the water's largest stand-off from the paddle face (/paddle_gap), in m and in dx;
 - the peak horizontal force on the wall and its 0.5 s running mean's peak;
-- the steps and the wall time.
+- the steps and the wall time; with `t_end` shorter than the scene's (a cost probe: the
+  first seconds only), the loop's steps per second and the scene's whole run at that rate.
 
 Each run is a CaseReport; the report is results/scheme/paper_scene.md with Fig. 6 and 7 of
 each run beside it.
@@ -27,7 +28,8 @@ import numpy as np
 from seawall.io.results import read_results
 from seawall.reduce.figures import plot_run
 from seawall.reduce.reduction import reduce_run
-from seawall.run.rundir import FIGURE_FILES
+from seawall.run.log import last_timing
+from seawall.run.rundir import FIGURE_FILES, LOG
 from seawall.scene import Scene, derived, geometry, load_scene
 from seawall.studies.harness import CaseReport, run_case, running_mean
 from seawall.studies.report import Markdown, case_section
@@ -60,9 +62,14 @@ def _paddle_stand_off(res) -> float:
     return float(np.nanmax(gap)) if np.isfinite(gap).any() else math.nan
 
 
-def run_scheme(scene: Scene, name: str, out_dir: Path) -> CaseReport:
-    """Run `scene` with scheme `name` in out_dir/<name>, reduce and plot it; its report."""
+def run_scheme(scene: Scene, name: str, out_dir: Path, t_end: float | None = None) -> CaseReport:
+    """Run `scene` with scheme `name` in out_dir/<name>, reduce and plot it; its report. With
+    `t_end` the run stops there, and the report extrapolates the loop's rate to the scene's
+    whole run (set-up not included)."""
     scene = scene.replace({"scheme.name": name})
+    n_whole = derived(scene)["n_steps"]
+    if t_end is not None:
+        scene = scene.replace({"time.t_end": float(t_end)})
     d = derived(scene)
     run_dir = Path(out_dir) / name
     start = time.perf_counter()
@@ -77,6 +84,12 @@ def run_scheme(scene: Scene, name: str, out_dir: Path) -> CaseReport:
             outcome.ok)
     if not outcome.ok:
         rep.notes.append(f"stopped: {outcome.status}: {outcome.detail}")
+    if t_end is not None and outcome.ok:
+        rate = last_timing(run_dir / LOG).steps_per_s
+        rep.add("loop rate", rate, "steps/s")
+        rep.add(f"steps of the whole {n_whole * d['dt']:.3g} s run", n_whole, "-")
+        rep.add("the whole run at this rate (the first seconds' rate: a lower bound)",
+                n_whole / rate / 60.0, "min")
     if not (run_dir / "dump.wall.lammpstrj").is_file():
         rep.wall_time = time.perf_counter() - start
         return rep
@@ -104,19 +117,27 @@ def run_scheme(scene: Scene, name: str, out_dir: Path) -> CaseReport:
 
 def compare(dx: float = 0.1, *, out_dir: Path | str = "runs/schemes",
             results: Path | str = "results/scheme", ranks: int = 2,
-            schemes: tuple[str, ...] = SCHEMES_COMPARED) -> Path:
-    """Run the paper scene at `dx` with each scheme and write results/paper_scene.md."""
+            schemes: tuple[str, ...] = SCHEMES_COMPARED, t_end: float | None = None) -> Path:
+    """Run the paper scene at `dx` with each scheme and write
+    results/paper_scene_dx<dx>.md; with `t_end` (a cost probe) only the first t_end s, to
+    results/paper_scene_dx<dx>_t<t_end>.md."""
     base = load_scene(scene_file("seawall_paper")).replace(
         {"resolution.dx": float(dx), "run.ranks": int(ranks)})
     out_dir, results = Path(out_dir), Path(results)
     results.mkdir(parents=True, exist_ok=True)
-    reports = [run_scheme(base, name, out_dir / f"dx{dx:g}") for name in schemes]
-    doc = Markdown(f"# The paper scene with the schemes {', '.join(schemes)} (dx = {dx:g} m)", "",
-                   f"Regenerate: `seawall bench schemes --dx {dx:g}` "
+    tag = f"dx{dx:g}" + ("" if t_end is None else f"_t{t_end:g}")
+    reports = [run_scheme(base, name, out_dir / tag, t_end) for name in schemes]
+    option = "" if t_end is None else f" --t-end {t_end:g}"
+    doc = Markdown(f"# The paper scene with the schemes {', '.join(schemes)} (dx = {dx:g} m"
+                   + ("" if t_end is None else f", the first {t_end:g} s") + ")", "",
+                   f"Regenerate: `seawall bench schemes --dx {dx:g}{option} --schemes "
+                   f"{' '.join(schemes)} --np {ranks}` "
                    f"({time.strftime('%Y-%m-%d %H:%M')}, {ranks} MPI ranks; the scheme "
                    "definitions: `python/seawall/scene/schemes.py`).", "")
+    if t_end is not None:
+        _cost_ratios(doc, reports)
     first, last = reports[0].values(), reports[-1].values()
-    key = next(k for k in first if k.startswith("wall-pressure noise"))
+    key = next((k for k in first if k.startswith("wall-pressure noise")), None)
     if key in last and last[key] > 0:
         ratio = first[key] / last[key]
         doc.add(f"Wall-pressure noise, `{schemes[0]}` / `{schemes[-1]}`: **{ratio:.3g}x** "
@@ -125,9 +146,20 @@ def compare(dx: float = 0.1, *, out_dir: Path | str = "runs/schemes",
     for rep in reports:
         copies = []
         for png in rep.figures:
-            dest = results / f"paper_scene_dx{dx:g}_{rep.name}_{png.name}"
+            dest = results / f"paper_scene_{tag}_{rep.name}_{png.name}"
             shutil.copyfile(png, dest)
             copies.append(dest)
         rep.figures = copies
         case_section(doc, rep)
-    return doc.write(results / f"paper_scene_dx{dx:g}.md")
+    return doc.write(results / f"paper_scene_{tag}.md")
+
+
+def _cost_ratios(doc: Markdown, reports: list[CaseReport]) -> None:
+    """The whole run's time at each scheme's probe rate, as a ratio to the first scheme's."""
+    key = "the whole run at this rate (the first seconds' rate: a lower bound)"
+    base = reports[0].values().get(key)
+    rows = [f"| `{r.name}` | {r.values()[key]:.0f} | {base / r.values()[key]:.2f} |"
+            for r in reports if key in r.values() and base]
+    if rows:
+        doc.add(f"| scheme | whole run at the probe's rate [min] | faster than `{reports[0].name}` |",
+                "| --- | --- | --- |", *rows, "")
