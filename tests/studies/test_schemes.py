@@ -24,6 +24,7 @@ def test_noise_counts_wet_samples_after_the_start_only():
     p[::3, 1] = np.nan  # a probe that keeps falling dry
     assert noise(t, p) < 1e-6  # the start-up ringing before 5 s does not count
     assert np.isnan(noise(t, np.full((t.size, 2), np.nan)))
+    assert np.isnan(noise(t[t < 2.0], p[t < 2.0]))  # a run that ends before 5 s
 
 
 def _probe_run(steps_per_s: dict):

@@ -49,6 +49,8 @@ def noise(t: np.ndarray, p: np.ndarray, *, t_from: float = NOISE_FROM,
     over `window` s (of the samples from t_from on); p [time, probe] (NaN: a dry probe)."""
     keep = t >= t_from
     t, p = t[keep], p[keep]
+    if t.size < 2:  # a run that ends before t_from (a cost probe)
+        return math.nan
     dev = p - running_mean(t, p, window)
     dev = dev[np.isfinite(dev)]
     return float(np.sqrt(np.mean(dev * dev))) if dev.size else math.nan
@@ -103,7 +105,8 @@ def run_scheme(scene: Scene, name: str, out_dir: Path, t_end: float | None = Non
     force = res["wall/force_shepard"]
     rep.add("peak horizontal force on the wall", float(np.nanmax(force)) / 1e3, "kN/m")
     smooth = running_mean(t, force, NOISE_WINDOW)
-    rep.add(f"peak of its {NOISE_WINDOW:g} s running mean", float(np.nanmax(smooth)) / 1e3,
+    peak = float(np.nanmax(smooth)) if np.isfinite(smooth).any() else math.nan
+    rep.add(f"peak of its {NOISE_WINDOW:g} s running mean", peak / 1e3,
             "kN/m")
     gap = _paddle_stand_off(res)
     rep.add("largest stand-off of the water from the paddle face", gap, "m")
