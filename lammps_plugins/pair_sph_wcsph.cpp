@@ -194,8 +194,8 @@ void PairSPHWCSPH::classify_type_pairs()
   tpfirst = -1;
   for (int i = 1; i <= n; i++)
     for (int j = 1; j <= n; j++) {
-      if (!setflag[MIN(i, j)][MAX(i, j)]) continue;
       const TypePair &c = tpair[i * nt1 + j];
+      if (c.used == 0.0) continue;
       if (tpfirst < 0) {
         tpfirst = i * nt1 + j;
         continue;
@@ -373,6 +373,8 @@ void PairSPHWCSPH::init_style()
 {
   neighbor->add_request(this);
   typemix_known = 0;    // init_one may change the type-pair constants: classify again
+  if (allocated)
+    for (int k = 0; k < (atom->ntypes + 1) * (atom->ntypes + 1); k++) tpair[k].used = 0.0;
   steps_ncalls = -1;    // the blocked loop's steps: made again from the set-up's list
 }
 
@@ -380,6 +382,14 @@ double PairSPHWCSPH::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
     error->all(FLERR, "Pair {}: coefficients for types {} {} are not set", stylename, i, j);
+  // rho0 and c0 are per type, set by the pair_coeff lines whose I range holds the type (as in
+  // sph/taitwater): a type met only as J would have p = 0 whatever its density
+  for (const int t : {i, j})
+    if (soundspeed[t] <= 0.0)
+      error->all(FLERR,
+                 "Pair {}: type {} has no rho0 and c0: give it a pair_coeff line with it in "
+                 "the I range (e.g. pair_coeff {} {} ... or a range such as 1*{} 1*{})",
+                 stylename, t, t, t, atom->ntypes, atom->ntypes);
   cut[j][i] = cut[i][j];
   viscosity[j][i] = viscosity[i][j];
   ddt[j][i] = ddt[i][j];
@@ -430,7 +440,7 @@ double PairSPHWCSPH::init_one(int i, int j)
                                     rhoH0[i][j],
                                     sH[i][j],
                                     atom->mass[jt],
-                                    0.0};
+                                    1.0};
   }
   return H;
 }

@@ -75,8 +75,10 @@ class PairSPHWCSPH : public Pair {
   double **sH;       // rho0 / B [time^2/length^2]: s = sH g.r_ij
 
   // the per type-pair constants of the pair loop, one struct per (i type, j type), contiguous
+  // used: 1 once init_one set it (under pair hybrid, only the type pairs the hybrid maps
+  // to this style; its setflag may hold others that a later pair_coeff gave to another style)
   struct TypePair {
-    double cutsq, H, wc, avisc, hd, eta2, rhoH, sH, mj, pad;
+    double cutsq, H, wc, avisc, hd, eta2, rhoH, sH, mj, used;
   };
   TypePair *tpair;    // [(ntypes + 1) * (ntypes + 1)]
 

@@ -44,6 +44,12 @@ CASES = {
     "lucy-fourtakas-mixed": (2, "on", f"sph/wcsph kernel lucy diffusion fourtakas delta 0.1 {G}",
                              ["1 1 1000.0 20.0 0.02 0.104", "1 2 1000.0 20.0 0.1 0.104 ddt no",
                               "2 2 1000.0 20.0 0.0 0.104 ddt no"], 1.3),
+    # under pair hybrid as wave.in sets it: every type's rho0 and c0 from "* *", then the
+    # type 2-2 pairs given to another style (this style's setflag keeps them): the MIXED loop
+    "lucy-fourtakas-hybrid": (2, "on", f"hybrid sph/wcsph kernel lucy diffusion fourtakas delta 0.1 "
+                              f"{G} zero 0.104",
+                              ["* * sph/wcsph 1000.0 20.0 0.02 0.104",
+                               "1 2 sph/wcsph 1000.0 20.0 0.0 0.104", "2 2 zero"], 1.3),
     # the paper's kernel
     "cubic-none": (2, "on", "sph/wcsph kernel cubic", ["* * 1000.0 20.0 0.1 0.104"]),
     # the paper scheme's pair: sph/wcsph kernel cubic under another name

@@ -61,6 +61,16 @@ def test_missing_coefficients_name_the_types():
     assert "All pair coeffs are not set" in msg and "1      2: is not set" in msg
 
 
+def test_a_type_met_only_as_j_is_named():
+    # pair_coeff 1 2 sets rho0 and c0 of type 1 only (the I range, as sph/taitwater): type 2's
+    # pressure would be zero whatever its density
+    msg = lammps_error(two_types, "pair_style hybrid sph/wcsph zero 0.1",
+                       "pair_coeff 1 1 sph/wcsph 1000.0 20.0 0.1 0.1",
+                       "pair_coeff 1 2 sph/wcsph 1000.0 20.0 0.0 0.1", "pair_coeff 2 2 zero",
+                       "run 0")
+    assert "Pair sph/wcsph: type 2 has no rho0 and c0" in msg and "pair_coeff 2 2" in msg
+
+
 def test_fourtakas_refuses_a_sound_speed_too_small_for_its_series():
     # rho0 |g| support / B = 7 |g| support / c0^2 = 7 * 9.81 * 0.5 / 4 = 8.6 > 0.1
     msg = lammps_error(two_types, "pair_style sph/wcsph diffusion fourtakas gravity 0 -9.81 0",

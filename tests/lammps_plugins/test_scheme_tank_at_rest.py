@@ -1,7 +1,7 @@
 """The tank at rest (inputs/bench/scheme_tank.in, 1 m x 0.5 m, dx 0.05, c0 25 m/s): with
 fix sph/integrate + Fourtakas density diffusion it stays at rest at a time step fix sph cannot
-take, with LJ walls and with Adami wall layers (diffusion on fluid-wall pairs: measured, the
-fluid-fluid-only choice lets the water column sink)."""
+take, with LJ walls and with Adami wall layers (with and without diffusion on the fluid-wall
+pairs)."""
 
 from __future__ import annotations
 
@@ -53,23 +53,15 @@ def test_the_new_scheme_stays_at_rest_where_fix_sph_blows_up(tmp_path):
     assert stock["stopped"] or grew, (stock["stopped"], stock["ke"].max())
 
 
-@pytest.mark.parametrize("walls", ["lj", "adami"])
-def test_tank_at_rest_does_not_drift_with_diffusion(tmp_path, walls):
+@pytest.mark.parametrize(("walls", "wall_ddt"), [("lj", "yes"), ("adami", "yes"),
+                                                 ("adami", "no")])
+def test_tank_at_rest_does_not_drift_with_diffusion(tmp_path, walls, wall_ddt):
     # after the start-up settling (the square lattice relaxes by ~0.4 dx in the first second),
-    # the water column neither sinks nor rises: measured over t = 3-8 s +0.05 mm/s (lj) and
-    # -0.10 mm/s (adami); without diffusion 0.01 mm/s
+    # the water column neither sinks nor rises: measured over t = 3-8 s +0.05 mm/s (lj),
+    # +0.03 mm/s (adami, diffusion on the fluid-wall pairs) and -0.05 mm/s (adami, ddt no);
+    # KE over 7-8 s 2e-4, 3e-5 and 3e-5 J/m
     r = tank(tmp_path, integrator="pc", diffusion="fourtakas", alpha=0.02, cdt=0.25, tend=8.0,
-             walls=walls)
+             walls=walls, wall_ddt=wall_ddt)
     assert not r["stopped"], r["stopped"]
     assert abs(sinking_mm_per_s(r, 3.0, 8.0)) < 0.2
-    assert window(r, "ke", 7.0, 8.0).mean() < 0.1  # J/m (measured 1e-4 lj, 0.07 adami)
-
-
-def test_adami_walls_without_fluid_wall_diffusion_let_the_water_sink(tmp_path):
-    # the reason pair_coeff fluid-wall keeps ddt yes: with the diffusion on fluid-fluid pairs
-    # only, the sum is truncated at the wall layers and the column keeps sinking (measured
-    # 0.58 mm/s over t = 3-8 s)
-    r = tank(tmp_path, integrator="pc", diffusion="fourtakas", alpha=0.02, cdt=0.25, tend=8.0,
-             walls="adami", wall_ddt="no")
-    assert not r["stopped"], r["stopped"]
-    assert sinking_mm_per_s(r, 3.0, 8.0) > 0.4
+    assert window(r, "ke", 7.0, 8.0).mean() < 0.01  # J/m
