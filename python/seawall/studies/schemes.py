@@ -10,7 +10,8 @@ what a scheme changes in the answers an engineer reads:
 - the water's largest stand-off from the paddle face (/paddle_gap), in m and in dx;
 - the peak horizontal force on the wall and its 0.5 s running mean's peak;
 - the steps and the wall time; with `t_end` shorter than the scene's (a cost probe: the
-  first seconds only), the loop's steps per second and the scene's whole run at that rate.
+  first seconds only, not reduced), the loop's steps per second and the scene's whole run at
+  that rate.
 
 Each run is a CaseReport; the report is results/scheme/paper_scene.md with Fig. 6 and 7 of
 each run beside it.
@@ -92,7 +93,8 @@ def run_scheme(scene: Scene, name: str, out_dir: Path, t_end: float | None = Non
         rep.add(f"steps of the whole {n_whole * d['dt']:.3g} s run", n_whole, "-")
         rep.add("the whole run at this rate (the first seconds' rate: a lower bound)",
                 n_whole / rate / 60.0, "min")
-    if not (run_dir / "dump.wall.lammpstrj").is_file():
+    # a cost probe's first seconds hold no answer to reduce (the noise counts from NOISE_FROM)
+    if t_end is not None or not (run_dir / "dump.wall.lammpstrj").is_file():
         rep.wall_time = time.perf_counter() - start
         return rep
     res = read_results(reduce_run(run_dir))
