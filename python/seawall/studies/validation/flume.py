@@ -107,19 +107,20 @@ def flume_decay(scene: Scene, measured: list, depth: float, L: float, tp: str) -
     x, height = np.array(measured).T
     slope = float(np.polyfit(x, np.log(height), 1)[0])  # d ln H / dx [1/m]
     nu_av = physics.artificial_viscosity_nu(scene.fluid.alpha, d["c0"], d["cutoff"])
-    l_av = waves.viscous_decay_length(nu_av, p.period, depth, grav)
-    # nu is inversely proportional to the decay length: scale from the AV's
+    # the decay length is inversely proportional to nu: nu l is that of nu = 1 m^2/s (alpha = 0
+    # is allowed: no artificial viscosity, no decay of its own)
+    nu_l = waves.viscous_decay_length(1.0, p.period, depth, grav)
     out = [Metric(f"{tp}measured height ratio per wavelength, exp(L d ln H / dx) fitted over "
                   f"{len(x)} gauges", math.exp(slope * L), "-", "(>= 0.983 for the target)")]
     if slope < 0:
         out.append(Metric(f"{tp}equivalent viscosity of that decay (Lamb: H ~ exp(-2 nu k^2 x / "
-                          "c_g))", nu_av * l_av * -slope, "m^2/s"))
+                          "c_g))", nu_l * -slope, "m^2/s"))
     out.append(Metric(f"{tp}artificial viscosity as a shear viscosity, alpha c0 h_support / 8",
                       nu_av, "m^2/s"))
     out.append(Metric(f"{tp}its bulk decay alone: height ratio per wavelength",
-                      math.exp(-L / l_av), "-"))
+                      math.exp(-L * nu_av / nu_l), "-"))
     x3 = 3.0 * L
     out.append(Metric(f"{tp}viscosity that loses 5 % over 3 L (the target at 3 L)",
-                      nu_av * l_av * -math.log(0.95) / x3, "m^2/s"))
+                      nu_l * -math.log(0.95) / x3, "m^2/s"))
     return out
 
