@@ -166,12 +166,11 @@ def cmd_bench(args) -> int:
                 if v is not None})
         print(f"report: {Path(args.results or args.out or 'runs/perf') / 'perf.md'}")
     elif args.what == "schemes":
-        from seawall.studies.schemes import compare
+        from seawall.studies.schemes import SCHEMES_COMPARED, compare
 
         path = compare(args.dx or 0.1, out_dir=args.out or "runs/schemes",
                        results=args.results or "results/scheme", ranks=args.np or 2,
-                       t_end=args.t_end, **({"schemes": tuple(args.schemes)} if args.schemes
-                                            else {}))
+                       t_end=args.t_end, schemes=tuple(args.schemes or SCHEMES_COMPARED))
         print(f"report: {path}")
     elif args.what == "tradeoff":
         from seawall.studies.tradeoff import tradeoff

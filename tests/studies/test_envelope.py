@@ -41,7 +41,8 @@ def test_a_scheme_sets_the_baseline_and_every_cell():
     from seawall.scene.schemes import scheme
 
     s = scheme("pc-ddt-wendland")
-    assert E.baseline("pc-ddt-wendland")["cfl"] == s.cfl != E.baseline()["cfl"]
+    assert E.baseline(E.paper_scene("pc-ddt-wendland"))["cfl"] == s.cfl != \
+        E.baseline(E.paper_scene())["cfl"]
     cell = E.cell_scene("cfl", 0.4, scheme="pc-ddt-wendland")
     assert (cell.scheme.name, cell.time.cfl, cell.fluid.alpha) == ("pc-ddt-wendland", 0.4, s.alpha)
     assert E.cell_scene("omega", 5.0, scheme="pc-ddt-wendland").time.cfl == s.cfl

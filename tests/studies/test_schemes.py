@@ -55,8 +55,7 @@ def test_a_cost_probe_extrapolates_the_loop_rate_to_the_whole_run(monkeypatch, t
     assert v["steps"] == derived(base.replace({"scheme.name": "pc-ddt", "time.t_end": 0.2}))[
         "n_steps"]
     assert v["loop rate"] == pytest.approx(40.0)
-    assert v["the whole run at this rate (the first seconds' rate: a lower bound)"] == (
-        pytest.approx(n_whole / 40.0 / 60.0))
+    assert v[S.WHOLE_RUN] == pytest.approx(n_whole / 40.0 / 60.0)
     doc = S.compare(0.2, out_dir=tmp_path / "runs", results=tmp_path / "res", ranks=2,
                     schemes=("stock", "pc-ddt"), t_end=0.2)
     assert doc.name == "paper_scene_dx0.2_t0.2.md"

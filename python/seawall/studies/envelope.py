@@ -47,10 +47,10 @@ def paper_scene(scheme: str | None = None) -> Scene:
     return scene if scheme is None else scene.replace({"scheme.name": scheme})
 
 
-def baseline(scheme: str | None = None) -> dict[str, float]:
-    """The baseline cell's parameters with `scheme` (None: the paper scene's own)."""
-    s = paper_scene(scheme)
-    return {**BASELINE, "cfl": s.time.cfl, "mach": s.fluid.mach}
+def baseline(scene: Scene) -> dict[str, float]:
+    """The baseline cell's parameters for `scene` (paper_scene() with a scheme): its CFL and
+    Mach numbers are the scene's."""
+    return {**BASELINE, "cfl": scene.time.cfl, "mach": scene.fluid.mach}
 
 
 @dataclass(frozen=True)
@@ -74,8 +74,9 @@ class Cell:
 
 def cell_scene(parameter: str, value: float, t_end: float = T_END,
                scheme: str | None = None) -> Scene:
-    p = {**baseline(scheme), parameter: value}
-    return paper_scene(scheme).replace({
+    scene = paper_scene(scheme)
+    p = {**baseline(scene), parameter: value}
+    return scene.replace({
         "resolution.dx": p["dx"], "time.t_end": t_end, "time.cfl": p["cfl"],
         "fluid.mach": p["mach"], "paddle.amplitude": PAPER_A * p["amplitude_factor"],
         "paddle.omega": p["omega"], "output.snapshot_interval": 0.0,
@@ -123,7 +124,8 @@ def envelope(out_dir: Path | str = "runs/envelope", *, workers: int = 2,
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     sweeps = SWEEPS if sweeps is None else sweeps
-    base_p = baseline(scheme)
+    scene = paper_scene(scheme)
+    base_p = baseline(scene)
     sweeps = {p: sorted(set(values) | {base_p[p]}) for p, values in sweeps.items()}
     jobs = [(p, v) for p, values in sweeps.items() for v in values
             if v != base_p[p] or p == "amplitude_factor"]  # the baseline once
@@ -136,7 +138,7 @@ def envelope(out_dir: Path | str = "runs/envelope", *, workers: int = 2,
             cells.append(Cell(**{**asdict(base), "parameter": p, "value": base_p[p]}))
     cells.sort(key=lambda c: (list(sweeps).index(c.parameter), c.value))
     csv_path = write_csv(out_dir / "envelope.csv", cells)
-    title = (f"Stability envelope, paper scene, scheme {scheme or paper_scene().scheme.name}, "
+    title = (f"Stability envelope, paper scene, scheme {scene.scheme.name}, "
              f"first {t_end:g} s\n(baseline dx {BASE_DX} m, CFL {base_p['cfl']:g}, Mach "
              f"{base_p['mach']:g}, A {PAPER_A} m, omega {base_p['omega']:g} rad/s)")
     return csv_path, plot_envelope(cells, out_dir / "envelope.png", title), cells

@@ -36,12 +36,15 @@ from seawall.studies.harness import CaseReport, run_case, running_mean
 from seawall.studies.report import Markdown, case_section
 from seawall.studies.validation.common import scene_file
 
-__all__ = ["NOISE_FROM", "NOISE_WINDOW", "SCHEMES_COMPARED", "compare", "noise", "run_scheme"]
+__all__ = ["NOISE_FROM", "NOISE_WINDOW", "SCHEMES_COMPARED", "WHOLE_RUN", "compare", "noise",
+           "run_scheme"]
 
 SCHEMES_COMPARED = ("paper", "pc-ddt")
 NOISE_WINDOW = 0.5   # s
 NOISE_FROM = 5.0     # s: after the paddle's start-up
 NOISE_TARGET = 5.0   # the new default's noise at most 1/5 of the paper scheme's
+WHOLE_RUN = "the whole run at this rate (the first seconds' rate: a lower bound)"
+"""A cost probe's metric: the scene's whole run at the probe's loop rate [min]."""
 
 
 def noise(t: np.ndarray, p: np.ndarray, *, t_from: float = NOISE_FROM,
@@ -91,8 +94,7 @@ def run_scheme(scene: Scene, name: str, out_dir: Path, t_end: float | None = Non
         rate = last_timing(run_dir / LOG).steps_per_s
         rep.add("loop rate", rate, "steps/s")
         rep.add(f"steps of the whole {n_whole * d['dt']:.3g} s run", n_whole, "-")
-        rep.add("the whole run at this rate (the first seconds' rate: a lower bound)",
-                n_whole / rate / 60.0, "min")
+        rep.add(WHOLE_RUN, n_whole / rate / 60.0, "min")
     # a cost probe's first seconds hold no answer to reduce (the noise counts from NOISE_FROM)
     if t_end is not None or not (run_dir / "dump.wall.lammpstrj").is_file():
         rep.wall_time = time.perf_counter() - start
@@ -161,10 +163,9 @@ def compare(dx: float = 0.1, *, out_dir: Path | str = "runs/schemes",
 
 def _cost_ratios(doc: Markdown, reports: list[CaseReport]) -> None:
     """The whole run's time at each scheme's probe rate, as a ratio to the first scheme's."""
-    key = "the whole run at this rate (the first seconds' rate: a lower bound)"
-    base = reports[0].values().get(key)
-    rows = [f"| `{r.name}` | {r.values()[key]:.0f} | {base / r.values()[key]:.2f} |"
-            for r in reports if key in r.values() and base]
+    base = reports[0].values().get(WHOLE_RUN)
+    rows = [f"| `{r.name}` | {r.values()[WHOLE_RUN]:.0f} | {base / r.values()[WHOLE_RUN]:.2f} |"
+            for r in reports if WHOLE_RUN in r.values() and base]
     if rows:
         doc.add(f"| scheme | whole run at the probe's rate [min] | faster than `{reports[0].name}` |",
                 "| --- | --- | --- |", *rows, "")
