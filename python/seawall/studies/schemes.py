@@ -167,5 +167,5 @@ def _cost_ratios(doc: Markdown, reports: list[CaseReport]) -> None:
     rows = [f"| `{r.name}` | {r.values()[WHOLE_RUN]:.0f} | {base / r.values()[WHOLE_RUN]:.2f} |"
             for r in reports if WHOLE_RUN in r.values() and base]
     if rows:
-        doc.add(f"| scheme | whole run at the probe's rate [min] | faster than `{reports[0].name}` |",
-                "| --- | --- | --- |", *rows, "")
+        doc.add("| scheme | whole run at the probe's rate [min] | faster than "
+                f"`{reports[0].name}` |", "| --- | --- | --- |", *rows, "")
