@@ -23,9 +23,9 @@
    Keyword absorb (table form with a third column, the target elevation at
    the paddle): first-order active absorption in the shallow-water form of
    Schaffer & Klopman (2000), as DualSPHysics' AWAS: the paddle velocity
-   gains u_c = -sqrt(g/h) (eta_m - eta_t), eta_m the elevation measured in a
-   band of fluid in front of the paddle face, and its position the integral
-   of u_c (kept in the restart file).
+   gains u_c = -sqrt(g/h) (eta_m - eta_t), eta_m the elevation at the paddle
+   face, extrapolated from the fluid volume of two bands in front of it, and
+   its position the integral of u_c (kept in the restart file).
 
    t is the true elapsed simulation time (update->atime based), so the law
    stays exact under fix dt/reset and continues across read_restart.
@@ -53,7 +53,8 @@ using namespace FixConst;
 
 FixWavePaddle::FixWavePaddle(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), xoff(nullptr), absorb(0), fluid_groupbit(0), depth(0.0), gravity(0.0),
-    band(0.0), face_offset(0.0), vrest(0.0), drift(0.0), eta_meas(0.0), eta_tgt(0.0), ucorr(0.0)
+    band(0.0), face_offset(0.0), vrest{0.0, 0.0}, drift(0.0), eta_meas(0.0), eta_tgt(0.0),
+    ucorr(0.0)
 {
   int iarg;
   if (narg >= 5 && strcmp(arg[4], "table") == 0) {
@@ -143,7 +144,7 @@ FixWavePaddle::FixWavePaddle(LAMMPS *lmp, int narg, char **arg) :
     MPI_Allreduce(&front, &face_offset, 1, MPI_DOUBLE, MPI_MAX, world);
     if (face_offset == -std::numeric_limits<double>::max())
       error->all(FLERR, "Fix {} absorb: the paddle group {} has no atoms", style, group->names[igroup]);
-    vrest = band_volume(xp + face_offset);
+    band_volumes(xp + face_offset, vrest);
   }
 }
 
@@ -190,37 +191,62 @@ double FixWavePaddle::velocity(double t) const
 }
 
 /* ----------------------------------------------------------------------
-   fluid volume per unit depth [area] of the fluid group in the band
-   xface < x <= xface + width, summed over all ranks (mass / rho per atom)
+   fluid volume per unit depth [area] (mass / rho per atom) of the fluid group
+   in the two bands before the face, summed over all ranks: the first band
+   [0, w] and the second [w, 2w] of distance s = x - xface, their edges away
+   from the face soft (a linear ramp over edge_frac w), so that an atom moving
+   across an edge changes the volumes continuously instead of by a jump of
+   its whole volume; the two weights add up to the full band [0, 2w]
 ------------------------------------------------------------------------- */
 
-double FixWavePaddle::band_volume(double xface) const
+static constexpr double edge_frac = 0.25;
+
+static double soft_step(double s, double a, double edge)
+{
+  return std::min(1.0, std::max(0.0, (a + 0.5 * edge - s) / edge));
+}
+
+void FixWavePaddle::band_volumes(double xface, double *vol) const
 {
   double **x = atom->x;
   int *mask = atom->mask;
   int *type = atom->type;
   double *rho = atom->rho;
-  double local = 0.0;
+  const double edge = edge_frac * band;
+  const double reach = 2.0 * band + 0.5 * edge;
+  double local[2] = {0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & fluid_groupbit) || x[i][0] <= xface || x[i][0] > xface + band) continue;
+    const double s = x[i][0] - xface;
+    if (!(mask[i] & fluid_groupbit) || s <= 0.0 || s >= reach) continue;
     const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
-    local += m / rho[i];
+    const double near = soft_step(s, band, edge);
+    local[0] += m / rho[i] * near;
+    local[1] += m / rho[i] * (soft_step(s, 2.0 * band, edge) - near);
   }
-  double total = 0.0;
-  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-  return total;
+  MPI_Allreduce(local, vol, 2, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ----------------------------------------------------------------------
-   absorption at time t: eta_m from the band in front of the face where it
-   is now, the correction u_c = -sqrt(g/h) (eta_m - eta_t(t)); with advance
-   (a time step) the paddle's position gains u_c dt
+   absorption at time t: the elevations of the two bands in front of the face
+   where it is now, eta_k = (V_k - V_k,rest) / w, stand at their centroids
+   c1 = w/2 + edge^2 / (24 w) and c2 = 3w/2; eta_m is their linear
+   extrapolation to the face (a single band's elevation is that of a point w/2
+   out: a phase error of k w/2 that reflects waves); the correction
+   u_c = -sqrt(g/h) (eta_m - eta_t(t)); with advance (a time step) the paddle's
+   position gains u_c dt
 ------------------------------------------------------------------------- */
 
 void FixWavePaddle::absorption(double t, bool advance)
 {
   const double face = position(t - (advance ? update->dt : 0.0)) + face_offset;
-  eta_meas = (band_volume(face) - vrest) / band;
+  double vol[2];
+  band_volumes(face, vol);
+  const double eta1 = (vol[0] - vrest[0]) / band;
+  const double eta2 = (vol[1] - vrest[1]) / band;
+  const double edge = edge_frac * band;
+  const double c1 = 0.5 * band + edge * edge / (24.0 * band);
+  const double c2 = 1.5 * band;
+  eta_meas = eta1 - c1 * (eta2 - eta1) / (c2 - c1);
   eta_tgt = target.value(t - tstart);
   ucorr = -std::sqrt(gravity / depth) * (eta_meas - eta_tgt);
   if (advance) drift += ucorr * update->dt;
@@ -273,16 +299,16 @@ void FixWavePaddle::initial_integrate(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
-   absorb: the integral of u_c [length] and the band's rest volume [area]
+   absorb: the integral of u_c [length] and the bands' rest volumes [area]
 ------------------------------------------------------------------------- */
 
 void FixWavePaddle::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[2] = {drift, vrest};
+  const double list[3] = {drift, vrest[0], vrest[1]};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 2, fp);
+  fwrite(list, sizeof(double), 3, fp);
 }
 
 void FixWavePaddle::restart(char *buf)
@@ -295,7 +321,8 @@ void FixWavePaddle::restart(char *buf)
     if (atom->mask[i] & groupbit) xoff[i] -= d;
   face_offset -= d;
   drift = d;
-  vrest = list[1];
+  vrest[0] = list[1];
+  vrest[1] = list[2];
 }
 
 /* ---------------------------------------------------------------------- */

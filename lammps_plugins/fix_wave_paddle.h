@@ -51,14 +51,14 @@ class FixWavePaddle : public Fix {
   PaddleSpline table, target;
 
   // absorb: fluid group, depth h [m], g [m/s^2], band width [m], the face's offset from the
-  // paddle position [m], the band's rest volume [m^2], the integral of u_c [m], and the last
-  // measured and target elevations [m] and correction [m/s]
+  // paddle position [m], the two bands' rest volumes [m^2], the integral of u_c [m], and the
+  // last measured and target elevations [m] and correction [m/s]
   int absorb, fluid_groupbit;
-  double depth, gravity, band, face_offset, vrest, drift, eta_meas, eta_tgt, ucorr;
+  double depth, gravity, band, face_offset, vrest[2], drift, eta_meas, eta_tgt, ucorr;
 
   double elapsed_time() const;
   void apply(double t);
-  double band_volume(double xface) const;
+  void band_volumes(double xface, double *vol) const;
   void absorption(double t, bool advance);
 };
 

@@ -300,12 +300,16 @@ write_dump all custom end.dump id c_me x vx modify sort id format float %.17g
 
 
 # ---- absorb: u_c = -sqrt(g/h) (eta_measured - eta_target) --------------------------------------
-# A still column of fluid atoms (no integrator) inside the band in front of the paddle face at
-# any stroke; eta_measured = (sum m / rho in the band - the rest sum) / width, so changing the
-# fluid's density by `set` changes it by a known amount.
+# A still column of fluid atoms (no integrator) inside the first band in front of the paddle
+# face at any stroke, clear of its soft edge; eta_1 = (sum m / rho in the band - the rest sum)
+# / width, and eta_measured its extrapolation to the face with the second band empty,
+# ABS_K eta_1, so changing the fluid's density by `set` changes it by a known amount.
 
 ABS = dict(h=1.0, g=9.81, width=0.5)
-FLUID_X = np.linspace(LAW["x0"] + 0.05, LAW["x0"] + 0.45, 9)  # inside the band at any stroke
+ABS_EDGE = 0.25 * ABS["width"]  # the bands' soft edges (fix_wave_paddle.rst)
+ABS_C1, ABS_C2 = 0.5 * ABS["width"] + ABS_EDGE ** 2 / (24 * ABS["width"]), 1.5 * ABS["width"]
+ABS_K = 1.0 + ABS_C1 / (ABS_C2 - ABS_C1)  # eta_m = ABS_K eta_1 - (ABS_K - 1) eta_2
+FLUID_X = np.linspace(LAW["x0"] + 0.05, LAW["x0"] + 0.40, 9)  # s < w - edge/2 at any stroke
 FLUID_Y = np.linspace(0.05, 0.85, 9)
 FLUID_MASS, RHO0 = 2.0, 1000.0
 ETA_T = 0.004 * np.sin(9.0 * TABLE_T) * (1.0 - np.exp(-4.0 * TABLE_T))
@@ -349,7 +353,7 @@ def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path):
     drift, dt, step = 0.0, 1e-3, 0
     for rho, steps in ((RHO0, 300), (990.0, 300), (985.0, 300)):  # eta_m = 0, 3.3, 4.9 mm
         lmp.command(f"set group fluid sph/rho {rho}")
-        eta_m = n_band * (FLUID_MASS / rho - FLUID_MASS / RHO0) / ABS["width"]
+        eta_m = ABS_K * n_band * (FLUID_MASS / rho - FLUID_MASS / RHO0) / ABS["width"]
         for _ in range(steps // 50):
             lmp.command("run 50 pre no post no")
             for k in range(step + 1, step + 51):
@@ -367,6 +371,40 @@ def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path):
             assert lmp.extract_fix("pad", 0, 1, 3) == pytest.approx(float(ce(t)), abs=1e-15)
             assert lmp.extract_fix("pad", 0, 1, 4) == pytest.approx(drift, abs=1e-14)
     assert abs(drift) > 1e-3  # the correction moved the paddle by millimetres
+    lmp.close()
+
+
+def _soft_step(s, a):
+    return np.clip((a + 0.5 * ABS_EDGE - s) / ABS_EDGE, 0.0, 1.0)
+
+
+@pytest.mark.parametrize("s", [0.02, 0.30, 0.44, 0.50, 0.55, 0.70, 0.95, 1.00, 1.05, 1.10])
+def test_absorb_weighs_an_atom_by_the_two_soft_edged_bands(tmp_path, s):
+    """One fluid atom at a distance s [m] from the still paddle's face: its change of volume
+    counts in the first band by phi_1(s) (1, a linear ramp down over w +- edge/2, 0) and in the
+    second by phi_2(s) = phi_1 of 2w minus phi_1(s); eta_m = ABS_K eta_1 - (ABS_K - 1) eta_2."""
+    still = tmp_path / "still.txt"
+    still.write_text("0 0 0\n1 0 0\n")
+    lmp = new_lammps()
+    box_2d(lmp, -2, 6, -1, 3, 2)
+    lmp.commands_string(f"""
+        mass 1 1.0
+        mass 2 {FLUID_MASS}
+        timestep 1e-3
+        create_atoms 1 single {LAW['x0']} 0.5 0.0 units box
+        create_atoms 2 single {LAW['x0'] + s} 0.5 0.0 units box
+        group paddle type 1
+        group fluid type 2
+        set group fluid sph/rho {RHO0}
+        fix pad paddle wave/paddle {LAW['x0']} table {still} absorb fluid {ABS['h']} {ABS['g']} {ABS['width']}
+        set group fluid sph/rho 990
+        run 0
+    """)
+    dv = FLUID_MASS / 990 - FLUID_MASS / RHO0
+    phi1 = _soft_step(s, ABS["width"])
+    phi2 = _soft_step(s, 2 * ABS["width"]) - phi1
+    eta_m = (ABS_K * phi1 - (ABS_K - 1.0) * phi2) * dv / ABS["width"]
+    assert lmp.extract_fix("pad", 0, 1, 2) == pytest.approx(eta_m, rel=1e-12, abs=1e-18)
     lmp.close()
 
 
@@ -466,7 +504,7 @@ write_dump all custom end.dump id type c_me x modify sort id format float %.17g
     eta_2, dump_2 = out[2]
     assert set(dump_2[dump_2[:, 1] == 2, 2]) == {0.0, 1.0}  # fluid in the band on both ranks
     n_band = FLUID_X.size * ys.size
-    assert eta_2[0] == pytest.approx(n_band * (FLUID_MASS / 990 - FLUID_MASS / RHO0) / ABS["width"],
-                                     rel=1e-12)
+    assert eta_2[0] == pytest.approx(
+        ABS_K * n_band * (FLUID_MASS / 990 - FLUID_MASS / RHO0) / ABS["width"], rel=1e-12)
     np.testing.assert_allclose(eta_2, out[1][0], rtol=1e-13, atol=1e-15)  # sums in another order
     np.testing.assert_allclose(dump_2[:, 3], out[1][1][:, 3], rtol=0, atol=1e-13)
