@@ -91,3 +91,13 @@ def test_artificial_viscosity_as_shear_viscosity():
     # Monaghan (2005): nu = alpha c h / (2 (d + 2)): 1/8 in 2D, 1/10 in 3D
     assert artificial_viscosity_nu(0.1, 22.0, 0.08) == pytest.approx(0.1 * 22 * 0.08 / 8)
     assert artificial_viscosity_nu(0.1, 22.0, 0.08, dim=3) == pytest.approx(0.1 * 22 * 0.08 / 10)
+
+
+def test_the_shallow_water_absorber_reflects_nothing_in_shallow_water_and_little_below_kh_2():
+    from seawall.model.waves import shallow_absorber_reflection as kr
+
+    assert kr(1e-3) < 1e-6  # beta -> 1: Biesel's F -> kh = omega sqrt(h/g)
+    # by hand at kh = 0.6: F = 2 (cosh 1.2 - 1) / (sinh 1.2 + 1.2) = 0.59839,
+    # sqrt(0.6 tanh 0.6) = 0.56765, beta = 1.05415, Kr = 0.05415 / 2.05415
+    assert kr(0.6) == pytest.approx(0.05415 / 2.05415, rel=2e-4)
+    assert max(kr(k) for k in np.linspace(0.01, 2.0, 200)) < 0.1

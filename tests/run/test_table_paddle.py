@@ -29,7 +29,7 @@ def table_run(tmp_path_factory):
         "geometry.L": 4.0, "geometry.slope": 0.0, "geometry.ds": 1.0, "geometry.wall_height": 2.0,
         "geometry.paddle_height": 2.0, "geometry.headroom": 1.5, "resolution.dx": 0.1,
         "paddle.Hs": 0.1, "paddle.Tp": 1.5, "paddle.ramp": 0.5, "paddle.n_components": 32,
-        "paddle.duration": T_END,
+        "paddle.duration": T_END, "paddle.absorb": False,
         "time.t_end": T_END, "output.snapshot_interval": 0.0, "output.restart_interval": 0.0,
         "output.gauges": None, "output.probe_rate": 20.0, "output.probe_spacing": 0.5,
         "run.ranks": 1})
@@ -82,3 +82,46 @@ def test_the_reducer_gives_the_tables_commanded_position(table_run):
     pad = _paddle(rd, d, warnings)
     assert warnings == []
     np.testing.assert_allclose(pad["x_commanded"], pad["x_measured"], rtol=0, atol=1e-11)
+
+
+@pytest.fixture(scope="module")
+def absorbing_run(table_run, tmp_path_factory):
+    """The same tank and sea state with active absorption (paddle.absorb)."""
+    scene = table_run[0].replace({"paddle.absorb": True, "paddle.absorb_band": 0.4})
+    out = tmp_path_factory.mktemp("absorbing_run")
+    run_scene(scene, out, ranks=1, timeout=600)
+    return scene, RunDir(out)
+
+
+def test_absorption_reaches_fix_wave_paddle_and_paddle_dat(absorbing_run):
+    scene, rd = absorbing_run
+    log = rd.log.read_text()
+    h = scene.geometry.ds  # flat bed: the depth at the paddle
+    line = (f"fix pad paddle wave/paddle {scene.geometry.x0} table {PADDLE_TABLE} start 0.0 "
+            "absorb fluid ")
+    args = [ln[len(line):].split() for ln in log.splitlines() if ln.startswith(line)]
+    assert [[float(a) for a in arg] for arg in args] == [[h, scene.fluid.g, 0.4]]
+    rows = np.loadtxt(rd / PADDLE_TABLE, comments="#")
+    np.testing.assert_array_equal(rows[:, 2], scene_series(scene).eta)
+    pad = read_paddle(rd.paddle_dat)
+    t, x = rows[:, 0], rows[:, 1]
+    # the paddle = the table + the integral of the absorption velocity, u_c = -sqrt(g/h)
+    # (eta_measured - eta_target); paddle.dat prints 12 significant digits
+    x_tab = ps.table_position(pad["time"], t, x, scene.geometry.x0)
+    np.testing.assert_allclose(pad["x_measured"], x_tab + pad["absorb_offset"], rtol=0,
+                               atol=1e-11)
+    u_c = -np.sqrt(scene.fluid.g / h) * (pad["eta_measured"] - pad["eta_target"])
+    np.testing.assert_allclose(pad["v_measured"] - ps.table_velocity(pad["time"], t, x),
+                               u_c, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(pad["eta_target"],
+                               np.interp(pad["time"], t, rows[:, 2]), rtol=0, atol=2e-4)
+    # it acted: the water in front of the paddle follows the target only roughly
+    assert np.abs(pad["absorb_offset"]).max() > 1e-5
+    # and eta_measured is the elevation there, not noise: it follows the target's sign
+    assert np.corrcoef(pad["eta_measured"], pad["eta_target"])[0, 1] > 0.5
+    rec = json.loads(rd.run_json.read_text())["derived"]["paddle"]
+    assert rec["absorb"] is True and rec["absorb_band"] == 0.4
+
+
+def test_the_paddle_without_absorption_writes_no_absorption_columns(table_run):
+    assert "absorb_offset" not in read_paddle(table_run[1].paddle_dat)

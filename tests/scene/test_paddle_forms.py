@@ -19,7 +19,8 @@ JONSWAP = SCENES / "seawall_jonswap.toml"
 
 @pytest.fixture(scope="module")
 def jonswap():
-    return load_scene(JONSWAP)
+    """seawall_jonswap without its absorption (the forms' tests; absorption's own below)."""
+    return load_scene(JONSWAP).replace({"paddle.absorb": None})
 
 
 def problems(scene, changes) -> dict[str, str]:
@@ -177,3 +178,73 @@ def test_table_position_and_velocity_follow_the_series(jonswap):
     t = series.t[::37]
     np.testing.assert_allclose(ps.table_position(t, series.t, series.x), series.x[::37],
                                rtol=0, atol=1e-15)
+
+
+# ---- active absorption (paddle.absorb) ------------------------------------------------------
+
+def test_the_jonswap_scene_absorbs():
+    assert load_scene(JONSWAP).paddle.absorb is True
+
+
+def test_absorption_adds_the_target_elevation_and_the_band(jonswap, tmp_path):
+    from seawall.io.paddle import read_paddle_table
+    from seawall.run.pipeline import write_paddle_table
+    from seawall.run.rundir import RunDir
+
+    s = jonswap.replace({"paddle.absorb": True})
+    v = lammps_vars(s)
+    assert float(v["paddle_absorb"]) == 0.5 * _depth(s)  # the default band: half the depth
+    assert float(lammps_vars(jonswap)["paddle_absorb"]) == 0.0
+    assert float(lammps_vars(s.replace({"paddle.absorb_band": 0.8}))["paddle_absorb"]) == 0.8
+    rec = paddle_record(s)
+    assert rec["absorb"] is True and rec["absorb_band"] == 0.5 * _depth(s)
+    write_paddle_table(s, RunDir(tmp_path))
+    rows = np.loadtxt(tmp_path / "paddle.table", comments="#")
+    series = scene_series(s)
+    np.testing.assert_array_equal(rows[:, 2], series.eta)  # repr: the exact floats
+    np.testing.assert_array_equal(read_paddle_table(tmp_path / "paddle.table")[1], series.x)
+    write_paddle_table(jonswap, RunDir(tmp_path))  # without absorption: two columns
+    assert np.loadtxt(tmp_path / "paddle.table", comments="#").shape[1] == 2
+
+
+def test_a_regular_paddle_with_absorption_runs_its_law_from_a_table():
+    s = load_scene(SCENES / "flume_biesel.toml").replace({"paddle.absorb": True})
+    v, series = lammps_vars(s), scene_series(s)
+    assert v["paddle_table"] == "paddle.table" and v["omega"] == "0.0"
+    A, omega = 0.5 * waves.piston_stroke(s.paddle.wave_height, s.paddle.period, _depth(s)), \
+        2 * np.pi / s.paddle.period
+    from seawall.model.paddle import paddle_position
+    np.testing.assert_allclose(series.x, paddle_position(series.t, 0.0, A, s.paddle.lam, omega),
+                               rtol=0, atol=1e-15)
+    assert series.t[-1] == s.time.t_end and np.diff(series.t).max() <= s.paddle.period / 32 + 1e-12
+    # linear theory after the ramp: the target is H/2 cos(omega t), the velocity's phase
+    late = series.t > 10.0
+    np.testing.assert_allclose(series.eta[late], 0.5 * s.paddle.wave_height
+                               * np.cos(omega * series.t[late]), rtol=0,
+                               atol=1e-4 * s.paddle.wave_height)
+    rec = paddle_record(s)
+    assert rec["form"] == "regular" and rec["table"] == "paddle.table" and rec["absorb"]
+
+
+@pytest.mark.parametrize("changes,field,rule", [
+    ({"paddle.absorb_band": 0.5}, "paddle.absorb_band", "only with paddle.absorb = true"),
+    ({"paddle.absorb": True, "paddle.absorb_band": 0.0}, "paddle.absorb_band", "must be > 0 m"),
+    ({"paddle.absorb": True, "paddle.absorb_band": 0.15}, "paddle.absorb_band",
+     "must be in [2 resolution.dx, geometry.L / 4] = [0.2, 5] m"),
+    ({"paddle.absorb": True, "paddle.absorb_band": 5.5}, "paddle.absorb_band",
+     "must be in [2 resolution.dx, geometry.L / 4]"),
+    ({"paddle.absorb": 1}, "paddle.absorb", "must be true or false"),
+])
+def test_a_bad_absorption_field_is_named_with_its_rule(jonswap, changes, field, rule):
+    got = problems(jonswap, changes)
+    assert list(got) == [field] and rule in got[field], got
+
+
+def test_a_displacement_record_cannot_absorb(jonswap, tmp_path):
+    rec = tmp_path / "x.txt"
+    rec.write_text("0 0\n1 0.01\n2 0\n")
+    got = problems(jonswap, {"paddle.Hs": None, "paddle.Tp": None, "paddle.jonswap_gamma": None,
+                             "paddle.seed": None, "paddle.n_components": None,
+                             "paddle.duration": None, "paddle.ramp": None,
+                             "paddle.series_file": str(rec), "paddle.absorb": True})
+    assert list(got) == ["paddle.absorb"] and "series_kind = \"elevation\"" in got["paddle.absorb"]

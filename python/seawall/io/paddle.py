@@ -9,22 +9,43 @@ from seawall.io.columns import read_columns
 
 
 def read_paddle(path):
-    """paddle.dat (fix ave/time: step, time [s], x [m], v [m/s]) -> dict of arrays."""
+    """paddle.dat (fix ave/time: step, time [s], x [m], v [m/s]; with active absorption also
+    eta_measured, eta_target [m] and absorb_offset [m], fix wave/paddle's f_ID[3..5]) -> dict
+    of arrays."""
     a = read_columns(path, ("step", "time", "x", "v"),
                      "; a fix ave/time 'format' without a leading space (e.g. '%.12g' instead "
                      "of ' %.12g') runs the numbers together")
-    return {"step": a[:, 0].astype(np.int64), "time": a[:, 1], "x_measured": a[:, 2],
-            "v_measured": a[:, 3]}
+    out = {"step": a[:, 0].astype(np.int64), "time": a[:, 1], "x_measured": a[:, 2],
+           "v_measured": a[:, 3]}
+    if a.shape[0] and _columns(path) >= 7:
+        b = read_columns(path, ("step", "time", "x", "v", "eta_m", "eta_t", "offset"))
+        out.update(eta_measured=b[:, 4], eta_target=b[:, 5], absorb_offset=b[:, 6])
+    return out
 
 
-def write_paddle_table(path, t, x, header: str = "") -> None:
-    """The table fix wave/paddle reads (its table form): rows "t x", t [s] from the start of
-    the motion, x [m] the displacement from x0, every float written so that it reads back
-    exactly (repr); `header` lines become '#' comments."""
-    t, x = np.asarray(t, dtype=float), np.asarray(x, dtype=float)
+def _columns(path) -> int:
+    """Number of columns of the first data line of a column file."""
+    with open(path) as fh:
+        for line in fh:
+            s = line.strip()
+            if s and not s.startswith("#"):
+                return len(s.split())
+    return 0
+
+
+def write_paddle_table(path, t, x, header: str = "", eta=None) -> None:
+    """The table fix wave/paddle reads (its table form): rows "t x" (with eta: "t x eta"), t [s]
+    from the start of the motion, x [m] the displacement from x0, eta [m] the target
+    elevation at the paddle (for absorb), every float written so that it reads back exactly
+    (repr); `header` lines become '#' comments."""
+    cols = [np.asarray(t, dtype=float), np.asarray(x, dtype=float)]
+    names = "# t [s]  x - x0 [m]"
+    if eta is not None:
+        cols.append(np.asarray(eta, dtype=float))
+        names += "  eta_target [m]"
     lines = [f"# {h}" for h in header.splitlines()]
-    lines.append("# t [s]  x - x0 [m]")
-    lines += [f"{float(a)!r} {float(b)!r}" for a, b in zip(t, x)]
+    lines.append(names)
+    lines += [" ".join(repr(float(v)) for v in row) for row in zip(*cols)]
     with open(path, "w") as fh:
         fh.write("\n".join(lines) + "\n")
 

@@ -113,3 +113,14 @@ def goda_profile(z, pressure: GodaPressure, depth: float):
     above = np.where(z <= pressure.eta_star, pressure.p1 * (1.0 - z / pressure.eta_star), 0.0)
     below = pressure.p2 + (pressure.p1 - pressure.p2) * (z + depth) / depth
     return np.where(z >= 0.0, above, np.where(z >= -depth, below, 0.0))
+
+
+def shallow_absorber_reflection(kh: float) -> float:
+    """Reflection coefficient [-] of a piston with first-order shallow-water active absorption
+    (u_c = -sqrt(g/h) (eta_m - eta_t), fix wave/paddle absorb; Schaffer & Klopman 2000) for a
+    linear wave of k h: the paddle's own wave is Biesel's H/S times its stroke, so with
+    beta = (H/S)(kh) / (omega sqrt(h/g)) the wave leaving the paddle is (1 - beta) / (1 + beta)
+    times the one arriving (beta = 1, no reflection, in shallow water; evanescent modes and
+    the measuring band's width left out)."""
+    beta = piston_height_to_stroke(kh, 1.0) / math.sqrt(kh * math.tanh(kh))
+    return abs(1.0 - beta) / (1.0 + beta)

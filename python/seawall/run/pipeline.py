@@ -24,7 +24,8 @@ from seawall.run.rundir import PADDLE_TABLE, RUN_FORMAT, WAVE_PARTS, RunDir
 from seawall.run.runtime import repo_root
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import Scene, derived, geometry, paddle_motion
-from seawall.scene.paddle import TABLE_FORMS, paddle_form, scene_series, settings
+from seawall.scene.paddle import (TABLE_FORMS, absorb_band, absorbs, paddle_form, scene_series,
+                                  settings, uses_table)
 
 
 def wave_input() -> Path:
@@ -53,34 +54,45 @@ def run_metadata(scene: Scene) -> dict:
 def paddle_record(scene: Scene) -> dict | None:
     """run.json's paddle: eq. (6)'s law (also for the regular form: A and omega from the
     Biesel stroke), or for a table form its parameters with the defaults filled in (form,
-    seed, ...), the table's file name, rows and stroke range [m], and a record's sha256."""
+    seed, ...); for every paddle run from a table, the table's file name, rows and stroke
+    range [m] and the depth at the paddle [m], and a record's sha256; with absorption
+    absorb = true and its band width absorb_band [m]."""
     p = scene.paddle
     if p is None:
         return None
     form = paddle_form(p)
     if form not in TABLE_FORMS:
         A, omega = paddle_motion(scene)  # as given, or from the target waves (Biesel)
-        return dict(form=form, x0=scene.geometry.x0, amplitude=A, lam=p.lam, omega=omega,
-                    t_start=p.t_start)
-    series = scene_series(scene)
-    rec = dict(settings(p, scene.time.t_end), x0=scene.geometry.x0, table=PADDLE_TABLE,
-               table_rows=int(series.t.size), stroke_min=float(series.x.min()),
-               stroke_max=float(series.x.max()),
-               depth_paddle=float(geometry.still_water_depth(scene, scene.geometry.x0)))
+        rec = dict(form=form, x0=scene.geometry.x0, amplitude=A, lam=p.lam, omega=omega,
+                   t_start=p.t_start)
+    else:
+        rec = dict(settings(p, scene.time.t_end), x0=scene.geometry.x0)
+    if uses_table(p):
+        series = scene_series(scene)
+        rec.update(table=PADDLE_TABLE, table_rows=int(series.t.size),
+                   stroke_min=float(series.x.min()), stroke_max=float(series.x.max()),
+                   depth_paddle=float(geometry.still_water_depth(scene, scene.geometry.x0)))
     if form == "series":
         rec["series_sha256"] = hashlib.sha256(Path(p.series_file).read_bytes()).hexdigest()
+    if absorbs(p):
+        rec.update(absorb=True, absorb_band=absorb_band(scene))
     return rec
 
 
 def write_paddle_table(scene: Scene, run_dir: RunDir) -> Path | None:
-    """Write a table form's paddle motion to run_dir/PADDLE_TABLE (None for other forms)."""
-    if scene.paddle is None or paddle_form(scene.paddle) not in TABLE_FORMS:
+    """Write the paddle's table to run_dir/PADDLE_TABLE (None for a paddle without one); with
+    absorption its third column is the target elevation at the paddle."""
+    p = scene.paddle
+    if not uses_table(p):
         return None
     series = scene_series(scene)
-    s = settings(scene.paddle, scene.time.t_end)
+    s = (settings(p, scene.time.t_end) if paddle_form(p) in TABLE_FORMS
+         else paddle_record(scene))
     header = (f"seawall paddle table of scene {scene.name}: "
-              + ", ".join(f"{k} = {v}" for k, v in s.items()))
-    write_table(run_dir.paddle_table, series.t, series.x, header)
+              + ", ".join(f"{k} = {v}" for k, v in s.items()
+                          if k not in ("table", "table_rows", "stroke_min", "stroke_max")))
+    write_table(run_dir.paddle_table, series.t, series.x, header,
+                eta=series.eta if absorbs(p) else None)
     return run_dir.paddle_table
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from seawall.run.rundir import PADDLE_TABLE, WALL_DUMP_FILES
 from seawall.scene import Scene, derived, paddle_motion
-from seawall.scene.paddle import TABLE_FORMS, paddle_form, scene_series
+from seawall.scene.paddle import absorb_band, absorbs, scene_series, uses_table
 from seawall.scene.schemes import SCHEMES, pair_style
 
 LAMMPS_VAR_NAMES = (
@@ -17,7 +17,7 @@ LAMMPS_VAR_NAMES = (
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
     "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "walldump", "gauge_sel",
     "guard_mach", "kernel", "diffusion", "delta", "integrator", "guard_energy", "overtop",
-    "paddle_table", "paddle_pmin",
+    "paddle_table", "paddle_pmin", "paddle_absorb",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -36,14 +36,16 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
 
     Floats are written with repr (exact round trip), step counts as integers (0 = off).
     ``paddle`` is "1" or "0"; without a paddle A, lambda, omega and tstart are "0.0" so the
-    script still parses.  A jonswap or series paddle gives ``paddle_table`` the table's file
+    script still parses.  A paddle run from a table (jonswap, series, or any form with
+    absorption: seawall.scene.paddle.uses_table) gives ``paddle_table`` the table's file
     name in the run directory (the runner writes it), A its largest |displacement| (for
     wave.in's tank checks) and lambda, omega "0.0"; otherwise ``paddle_table`` is "none".
+    ``paddle_absorb`` is absorb's band width [m], "0.0" without absorption.
     Units SI, as in the scene.
     """
     d = derived(scene)
     g, f, p, r = scene.geometry, scene.fluid, scene.paddle, scene.resolution
-    table = p is not None and paddle_form(p) in TABLE_FORMS
+    table = uses_table(p)
     if table:
         A, omega = float(abs(scene_series(scene).x).max()), 0.0
     else:
@@ -77,6 +79,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "overtop": 1,
         "paddle_table": PADDLE_TABLE if table else "none",
         "paddle_pmin": scene.walls.paddle_suction,
+        "paddle_absorb": absorb_band(scene) if absorbs(p) else 0.0,
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: v if isinstance(v, str) else _lmp(v) for k, v in out.items()}

@@ -11,9 +11,9 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from seawall.model import physics, waves
+from seawall.model import physics
 from seawall.scene import geometry
-from seawall.scene.paddle import TABLE_FORMS, paddle_form
+from seawall.scene.paddle import TABLE_FORMS, law, paddle_form
 
 if TYPE_CHECKING:  # pragma: no cover
     from seawall.scene.config import Scene
@@ -28,19 +28,15 @@ def _steps(interval: float, dt: float) -> int:
 
 def paddle_motion(scene: Scene) -> tuple[float, float]:
     """(A [m], omega [rad/s]) of eq. (6) for the scene's paddle: as given, or from the target
-    waves: omega = 2 pi / T, A = S / 2 with the Biesel stroke S at the still-water depth at
-    the paddle (waves.piston_stroke).  (0, 0) without a paddle; ValueError for the jonswap
+    waves (seawall.scene.paddle.law).  (0, 0) without a paddle; ValueError for the jonswap
     and series forms, which have no eq. (6) law (seawall.scene.paddle.scene_series)."""
     p = scene.paddle
     if p is None:
         return 0.0, 0.0
     if paddle_form(p) in TABLE_FORMS:
         raise ValueError(f"the {paddle_form(p)} paddle has no eq. (6) amplitude and omega")
-    if p.wave_height is None:
-        return float(p.amplitude), float(p.omega)
     depth = float(geometry.still_water_depth(scene, scene.geometry.x0))
-    stroke = waves.piston_stroke(p.wave_height, p.period, depth, scene.fluid.g)
-    return 0.5 * stroke, 2.0 * math.pi / p.period
+    return law(p, depth, scene.fluid.g)
 
 
 def derived(scene: Scene) -> dict[str, float | int]:

@@ -1,9 +1,12 @@
-"""The forms of a scene's [paddle] and the displacement table of the jonswap and series forms.
+"""The forms of a scene's [paddle] and the displacement table fix wave/paddle reads.
 
 :func:`paddle_form` tells the form from the fields given (sections.PaddleLaw), FORM_FIELDS
 lists each form's own fields, :func:`settings` resolves a table form's defaults and
 :func:`paddle_series` computes its motion (seawall.model.paddle_series) at the still-water
-depth at the paddle.  validate.py checks the forms with these, run/ writes the table.
+depth at the paddle.  An eq6 or regular paddle with active absorption runs from a table of
+its law (:func:`law_series`: absorption needs the target elevation, the table's third
+column); :func:`uses_table` tells whether a scene's paddle has a table.  validate.py checks
+the forms with these, run/ writes the table.
 """
 
 from __future__ import annotations
@@ -16,6 +19,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from seawall.model import paddle_series as ps
+from seawall.model import waves
+from seawall.model.paddle import paddle_position, paddle_velocity
 from seawall.model.physics import STANDARD_GRAVITY
 from seawall.scene import geometry
 
@@ -24,7 +29,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from seawall.scene.sections import PaddleLaw
 
 __all__ = ["FORMS", "FORM_FIELDS", "TABLE_FORMS", "paddle_form", "settings", "read_series_file",
-           "paddle_series", "scene_series"]
+           "paddle_series", "scene_series", "law", "law_series", "absorbs", "uses_table",
+           "absorb_band"]
 
 FORM_FIELDS: dict[str, tuple[str, ...]] = {
     "eq6": ("amplitude", "omega", "lam"),
@@ -55,6 +61,54 @@ def paddle_form(p: PaddleLaw | Any) -> str:
         if any(getattr(p, n, None) is not None for n in fields):
             return form
     return "eq6"
+
+
+def absorbs(p: PaddleLaw | None) -> bool:
+    """True if the paddle absorbs the waves coming back to it (paddle.absorb)."""
+    return p is not None and bool(p.absorb)
+
+
+def uses_table(p: PaddleLaw | None) -> bool:
+    """True if fix wave/paddle runs the paddle from a table: a jonswap or series form, or any
+    form with absorption (which needs the target elevation of the table's third column)."""
+    return p is not None and (paddle_form(p) in TABLE_FORMS or absorbs(p))
+
+
+def absorb_band(scene: Scene) -> float:
+    """Width [m] of absorb's elevation band: paddle.absorb_band, default half the still-water
+    depth at the paddle, at least 4 dx (short against the waves a piston makes well, kh <~ 2,
+    so that the band average is the elevation at the face; long against dx, so that a
+    particle crossing its edge moves the measured elevation by dx^2 / width only)."""
+    p = scene.paddle
+    if p is not None and p.absorb_band is not None:
+        return float(p.absorb_band)
+    depth = float(geometry.still_water_depth(scene, scene.geometry.x0))
+    return max(0.5 * depth, 4.0 * scene.resolution.dx)
+
+
+def law(p: PaddleLaw, depth: float, g: float = STANDARD_GRAVITY) -> tuple[float, float]:
+    """(A [m], omega [rad/s]) of eq. (6) for an eq6 or regular paddle: as given, or from the
+    target waves: omega = 2 pi / T, A = S / 2 with the Biesel stroke S at the still-water
+    depth [m] at the paddle (waves.piston_stroke)."""
+    if p.wave_height is None:
+        return float(p.amplitude), float(p.omega)
+    stroke = waves.piston_stroke(p.wave_height, p.period, depth, g)
+    return 0.5 * stroke, 2.0 * math.pi / p.period
+
+
+def law_series(p: PaddleLaw, depth: float, g: float = STANDARD_GRAVITY,
+               duration: float = 0.0) -> ps.PaddleSeries:
+    """An eq6 or regular paddle's law as a table over duration [s] from t_start, and the
+    elevation it makes at the paddle by linear theory, in phase with the paddle velocity:
+    eta = (H/S)(kh) v_p / omega (Biesel at the depth [m] at the paddle, k from the
+    dispersion relation at omega), so the ramp of eq. (6) is in it too."""
+    A, omega = law(p, depth, g)
+    k = waves.wavenumber(2.0 * math.pi / omega, depth, g)
+    n = max(2, math.ceil(duration * omega / (2.0 * math.pi) * ps.SAMPLES_PER_PERIOD) + 1)
+    t = np.linspace(0.0, duration, n)
+    x = paddle_position(t, 0.0, A, p.lam, omega)
+    v = paddle_velocity(t, A, p.lam, omega)
+    return ps.PaddleSeries(t=t, x=x, eta=waves.piston_height_to_stroke(k, depth) * v / omega)
 
 
 def settings(p: PaddleLaw, t_end: float) -> dict[str, Any]:
@@ -122,6 +176,10 @@ def paddle_series(p: PaddleLaw, depth: float, g: float = STANDARD_GRAVITY,
 
 
 def scene_series(scene: Scene) -> ps.PaddleSeries:
-    """:func:`paddle_series` of a scene with a table form."""
+    """The table of a scene whose paddle :func:`uses_table`: :func:`paddle_series` of a table
+    form, :func:`law_series` over the run (t_end - t_start) of an eq6 or regular one."""
+    p = scene.paddle
     depth = float(geometry.still_water_depth(scene, scene.geometry.x0))
-    return paddle_series(scene.paddle, depth, scene.fluid.g, scene.time.t_end)
+    if paddle_form(p) in TABLE_FORMS:
+        return paddle_series(p, depth, scene.fluid.g, scene.time.t_end)
+    return law_series(p, depth, scene.fluid.g, scene.time.t_end - p.t_start)

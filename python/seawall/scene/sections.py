@@ -45,7 +45,8 @@ MACH_MAX = 0.3
 
 def num(unit: str, doc: str, default: Any = dataclasses.MISSING, kind: str = "float"):
     """A dataclass field with metadata; kind is "float", "float?" (None allowed), "int",
-    "int?", "str?", "floats?" (a list of numbers, or None), "choice:a|b" or "choice?:a|b"."""
+    "int?", "str?", "bool?", "floats?" (a list of numbers, or None), "choice:a|b" or
+    "choice?:a|b"."""
     return field(default=default, metadata={"unit": unit, "doc": doc, "kind": kind})
 
 
@@ -188,6 +189,16 @@ class PaddleLaw(_Section):
     series_file  the record: text, two columns, '#' comments (series); a relative path is
                  relative to the scene file.
     series_kind  "displacement" (default) or "elevation" (series).
+    absorb       true: active wave absorption at the paddle (fix wave/paddle absorb: the
+                 first-order shallow-water form of Schaffer & Klopman 2000, as DualSPHysics'
+                 AWAS), so that waves reflected off the seawall leave through the paddle
+                 instead of building up in the flume; default false.  Every form but a
+                 series of displacements (which has no target elevation); an eq6 or
+                 regular paddle is then run from a table of its law.
+    absorb_band  width [m] of each of the two bands of water in front of the paddle face
+                 whose volumes give the elevation at the face (absorb; the plugin's doc
+                 page fix_wave_paddle.rst); default half the still-water depth
+                 at the paddle, at least 4 dx (scene.paddle.absorb_band); in [2 dx, L / 4].
     t_start      time the paddle starts moving [s] (every form).
 
     Note: lam = 0 is rejected although fix wave/paddle accepts it: then 1 - exp(0 tau) = 0 for
@@ -217,6 +228,10 @@ class PaddleLaw(_Section):
                                   None, "str?")
     series_kind: str | None = num("-", "what series_file holds (default displacement)", None,
                                   "choice?:displacement|elevation")
+    absorb: bool | None = num("-", "active absorption at the paddle (default false)", None,
+                              "bool?")
+    absorb_band: float | None = num("m", "width of absorb's elevation band (default depth / 2)",
+                                    None, "float?")
     t_start: float = num("s", "time the paddle starts", 0.0)
 
 

@@ -10,19 +10,25 @@ Three passes, in this order (so that one mistake gives one message, not a cascad
    is not used by the rules after it.
 
 Every problem names the field by its dotted TOML name, its value and the rule it breaks.  A new
-field's rule goes into its section's function; a rule between sections into pass 3.
+field's rule goes into its section's function; a rule between sections into pass 3.  The
+[paddle] rules live in paddle_rules.py, the state and shared lengths in checks.py.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Callable
-
-import numpy as np
+from typing import Any
 
 from seawall.model import physics, waves
 from seawall.scene import paddle as forms
+from seawall.scene import paddle_rules
+from seawall.scene.checks import Checks as _Checks
+from seawall.scene.checks import depth_paddle as _depth_paddle
+from seawall.scene.checks import fmt as _fmt
+from seawall.scene.checks import x_wall as _x_wall
+from seawall.scene.checks import y_bed_wall as _y_bed_wall
+from seawall.scene.checks import y_swl as _y_swl
 from seawall.scene.problems import Problem
 from seawall.scene.schemes import SCHEMES
 from seawall.scene.sections import MACH_MAX, SECTIONS, TAIT_GAMMA, TOP_KEYS
@@ -30,49 +36,16 @@ from seawall.scene.sections import MACH_MAX, SECTIONS, TAIT_GAMMA, TOP_KEYS
 __all__ = ["validate"]
 
 
-class _Checks:
-    """The problems found so far, the fields that are bad, the values that passed pass 1."""
-
-    def __init__(self) -> None:
-        self.problems: list[Problem] = []
-        self.bad: set[str] = set()
-        self.val: dict[str, Any] = {}
-        self.has_paddle = False
-        self.by_waves = False  # the paddle given by the waves it must make (wave_height, period)
-        self.form = "eq6"  # scene.paddle.paddle_form
-        self.paddle = None  # the PaddleLaw (a table form's motion is computed from it)
-        self.stroke: float | None = None  # a table form's largest |displacement| [m]
-
-    def add(self, name: str, value: Any, rule: str) -> None:
-        self.problems.append(Problem(name, value, rule))
-        self.bad.add(name)
-
-    def check(self, name: str, ok: Callable[[], bool], rule: str, *deps: str) -> None:
-        """Report `name` with `rule` unless ok(); skip if name or a dependency is bad."""
-        if any(n in self.bad or n not in self.val for n in (name, *deps)):
-            return
-        try:
-            passed = ok()
-        except (ArithmeticError, ValueError) as err:  # e.g. a stroke that overflows
-            self.add(name, self.val[name], f"{rule} (it cannot be computed: {err})")
-            return
-        if not passed:
-            self.add(name, self.val[name], rule)
-
-    def positive(self, *names: str) -> None:
-        for n in names:
-            self.check(n, lambda n=n: self.val[n] > 0, "must be > 0")
-
-
 def validate(s) -> list[Problem]:
     """Every problem of a constructed scene (a :class:`seawall.scene.Scene`), in a stable
     order; empty if it is valid."""
     c = _Checks()
     _types(c, s)
-    for section_rules in (_geometry, _fluid, _resolution, _paddle, _walls, _time, _output, _run,
+    for section_rules in (_geometry, _fluid, _resolution, paddle_rules.section, _walls, _time, _output, _run,
                           _guard, _scheme):
         section_rules(c)
-    for cross_rules in (_series, _tank, _probes, _levels, _spacing, _rates):
+    for cross_rules in (paddle_rules.series, _tank, _probes, _levels, _spacing, _rates,
+                        paddle_rules.absorption):
         cross_rules(c)
     return c.problems
 
@@ -90,6 +63,8 @@ def _type_ok(kind: str, v: Any) -> str | None:
         if type(v) is int:
             return None
         return "must be an integer"
+    if kind == "bool?":
+        return None if isinstance(v, bool) else "must be true or false"
     if kind == "str?":
         return None if isinstance(v, str) and v.strip() else "must be a non-empty string"
     if kind == "floats?":
@@ -182,50 +157,6 @@ def _resolution(c: _Checks) -> None:
             "must be in [1, 3] (h/dx; kernel support 2h must hold enough neighbours)")
 
 
-def _paddle(c: _Checks) -> None:
-    """One form of the paddle (scene.paddle.FORM_FIELDS), its fields and their ranges."""
-    if not c.has_paddle:
-        return
-    v = c.val.get
-    own = forms.FORM_FIELDS[c.form]
-    given = lambda n: v(f"paddle.{n}") is not None  # noqa: E731
-    marker = next((n for n in forms.MARKERS.get(c.form, ("amplitude",)) if given(n)),
-                  forms.MARKERS.get(c.form, ("amplitude",))[0])
-    how = ("(the paddle forms: amplitude, omega, lam (eq. 6); wave_height, period, lam "
-           "(regular); Hs, Tp (JONSWAP); series_file (a record))")
-    for n in sorted({f for fs in forms.FORM_FIELDS.values() for f in fs} - set(own)):
-        if given(n):
-            c.add(f"paddle.{n}", v(f"paddle.{n}"), f"must not be given with paddle.{marker} "
-                  f"(the {c.form} form) {how}")
-    required = {"eq6": ("amplitude", "omega", "lam"), "regular": ("wave_height", "period", "lam"),
-                "jonswap": ("Hs", "Tp", "seed"), "series": ("series_file",)}[c.form]
-    for n in required:
-        if f"paddle.{n}" in c.val and not given(n):
-            c.add(f"paddle.{n}", None, f"required with paddle.{marker} (the {c.form} form) {how}")
-    unit = {"amplitude": "m (no paddle: omit [paddle])", "omega": "rad/s",
-            "wave_height": "m", "period": "s", "Hs": "m", "Tp": "s", "duration": "s"}
-    for n in ("amplitude", "omega", "wave_height", "period", "Hs", "Tp", "duration"):
-        if n in own:
-            c.check(f"paddle.{n}", lambda n=n: v(f"paddle.{n}") is None or v(f"paddle.{n}") > 0,
-                    f"must be > 0 {unit[n]}")
-    if "lam" in own:
-        c.check("paddle.lam", lambda: v("paddle.lam") is None or v("paddle.lam") < 0.0,
-                "must be < 0 1/s: eq. (6)'s ramp 1 - exp(lambda t) must settle (> 0 grows "
-                "without bound; = 0 is 0 forever, the paddle would never move)")
-    c.check("paddle.jonswap_gamma",
-            lambda: v("paddle.jonswap_gamma") is None or 1.0 <= v("paddle.jonswap_gamma") <= 7.0,
-            "must be in [1, 7] (JONSWAP's peak enhancement; 1 is Pierson-Moskowitz, Goda's "
-            "normalisation is fitted over [1, 7])")
-    c.check("paddle.seed", lambda: v("paddle.seed") is None or v("paddle.seed") >= 0,
-            "must be >= 0 (numpy default_rng)")
-    c.check("paddle.n_components",
-            lambda: v("paddle.n_components") is None or 1 <= v("paddle.n_components") <= 4096,
-            "must be in [1, 4096]")
-    c.check("paddle.ramp", lambda: v("paddle.ramp") is None or v("paddle.ramp") >= 0.0,
-            "must be >= 0 s")
-    c.check("paddle.t_start", lambda: v("paddle.t_start") >= 0.0, "must be >= 0 s")
-
-
 def _walls(c: _Checks) -> None:
     v = c.val.get
     c.check("walls.D", lambda: v("walls.D") is None or v("walls.D") > 0, "must be > 0 m^2/s^2")
@@ -278,56 +209,6 @@ def _scheme(c: _Checks) -> None:
 
 # ---- pass 3: rules between fields ------------------------------------------------------------
 # Lengths the cross rules share, from the values of pass 1 (v = c.val.get).
-
-def _fmt(fn: Callable[[], float]) -> str:
-    """Format a number computed by fn() for a message; '?' if it cannot be computed."""
-    try:
-        return f"{fn():.6g}"
-    except Exception:  # a dependency is bad; the rule using it is skipped anyway
-        return "?"
-
-
-def _x_wall(v) -> float:
-    return v("geometry.x0") + v("geometry.L")
-
-
-def _y_bed_wall(v) -> float:
-    return v("geometry.slope") * max(0.0, _x_wall(v) - v("geometry.x_toe"))
-
-
-def _y_swl(v) -> float:
-    return _y_bed_wall(v) + v("geometry.ds")
-
-
-def _depth_paddle(v) -> float:
-    return _y_swl(v) - v("geometry.slope") * max(0.0, v("geometry.x0") - v("geometry.x_toe"))
-
-
-def _series(c: _Checks) -> None:
-    """A table form's motion: computable (a readable record), starting at rest, its ramp
-    inside it; its largest |displacement| becomes the amplitude of the tank rules."""
-    if not c.has_paddle or c.form not in forms.TABLE_FORMS:
-        return
-    v = c.val.get
-    deps = ("geometry.x0", "geometry.slope", "geometry.x_toe", "geometry.ds", "geometry.L",
-            "fluid.g", "time.t_end", "paddle.t_start", *(f"paddle.{n}" for n in
-                                                         forms.FORM_FIELDS[c.form]))
-    if any(n in c.bad or n not in c.val for n in deps):
-        return
-    field = "paddle.Hs" if c.form == "jonswap" else "paddle.series_file"
-    try:
-        series = forms.paddle_series(c.paddle, _depth_paddle(v), v("fluid.g"), v("time.t_end"))
-    except (ValueError, ArithmeticError) as err:
-        bad = "paddle.ramp" if "ramp" in str(err) else field
-        c.add(bad, v(bad), f"gives no paddle motion: {err}")
-        c.bad.add(field)  # the tank rules need the motion
-        return
-    if abs(series.x[0]) > forms.START_TOLERANCE:
-        c.add(field, v(field), f"the displacement starts at {series.x[0]:.6g} m: it must start "
-              f"at 0 (the paddle at rest at geometry.x0); taper it with paddle.ramp > 0")
-        return
-    c.stroke = float(np.abs(series.x).max())
-
 
 def _amplitude(c: _Checks) -> float:
     """The paddle amplitude A [m], also when the scene gives the waves instead (for a table
@@ -497,3 +378,4 @@ def _rates(c: _Checks) -> None:
     if c.has_paddle:
         c.check("paddle.t_start", lambda: v("paddle.t_start") < v("time.t_end"),
                 f"must be < time.t_end = {_fmt(lambda: v('time.t_end'))} s", "time.t_end")
+
