@@ -124,4 +124,19 @@ def test_absorption_reaches_fix_wave_paddle_and_paddle_dat(absorbing_run):
 
 
 def test_the_paddle_without_absorption_writes_no_absorption_columns(table_run):
-    assert "absorb_offset" not in read_paddle(table_run[1].paddle_dat)
+    pad = read_paddle(table_run[1].paddle_dat)
+    assert "f_pad[3]" not in table_run[1].paddle_dat.read_text()
+    assert np.isnan(pad["absorb_offset"]).all() and pad["absorb_offset"].shape == pad["x_measured"].shape
+
+
+def test_results_h5_holds_the_absorption(absorbing_run):
+    from seawall.io.results import read_results
+    from seawall.reduce.reduction import reduce_run
+
+    scene, rd = absorbing_run
+    res = read_results(reduce_run(rd.path))
+    pad = read_paddle(rd.paddle_dat)
+    for name in ("eta_measured", "eta_target", "absorb_offset"):
+        np.testing.assert_array_equal(res[f"paddle/{name}"], pad[name])
+    np.testing.assert_allclose(res["paddle/x_measured"] - res["paddle/x_commanded"],
+                               res["paddle/absorb_offset"], rtol=0, atol=1e-11)

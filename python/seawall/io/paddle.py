@@ -11,7 +11,7 @@ from seawall.io.columns import read_columns
 def read_paddle(path):
     """paddle.dat (fix ave/time: step, time [s], x [m], v [m/s]; with active absorption also
     eta_measured, eta_target [m] and absorb_offset [m], fix wave/paddle's f_ID[3..5]) -> dict
-    of arrays."""
+    of arrays (the absorption's NaN without it)."""
     a = read_columns(path, ("step", "time", "x", "v"),
                      "; a fix ave/time 'format' without a leading space (e.g. '%.12g' instead "
                      "of ' %.12g') runs the numbers together")
@@ -20,7 +20,13 @@ def read_paddle(path):
     if a.shape[0] and _columns(path) >= 7:
         b = read_columns(path, ("step", "time", "x", "v", "eta_m", "eta_t", "offset"))
         out.update(eta_measured=b[:, 4], eta_target=b[:, 5], absorb_offset=b[:, 6])
+    else:
+        out.update({k: np.full(a.shape[0], np.nan) for k in ABSORB_COLUMNS})
     return out
+
+
+ABSORB_COLUMNS = ("eta_measured", "eta_target", "absorb_offset")
+"""paddle.dat's columns of active absorption (NaN in a run without it)."""
 
 
 def _columns(path) -> int:

@@ -31,8 +31,8 @@ import h5py
 import numpy as np
 
 FORMAT = "seawall-results"
-FORMAT_VERSION = 5  # 2: /paddle_gap; 3: /surface/eta_body; 4: /wall/wall_kernel_sum;
-# 5: /overtopping, /impacts, /reflection, /design
+FORMAT_VERSION = 6  # 2: /paddle_gap; 3: /surface/eta_body; 4: /wall/wall_kernel_sum;
+# 5: /overtopping, /impacts, /reflection, /design; 6: /paddle's absorption columns
 
 # path -> (units, description, ndim); "1" = dimensionless / count / flag.
 LAYOUT = {
@@ -72,6 +72,12 @@ LAYOUT = {
                            "(seawall.model.paddle.paddle_position)", 1),
     "paddle/x_measured": ("m", "paddle x measured in the run (paddle.dat)", 1),
     "paddle/v_measured": ("m/s", "paddle velocity measured in the run (paddle.dat)", 1),
+    "paddle/eta_measured": ("m", "active absorption: the elevation measured at the paddle face "
+                            "(fix wave/paddle absorb; NaN without absorption)", 1),
+    "paddle/eta_target": ("m", "active absorption: the target elevation at the paddle (the "
+                          "table's third column; NaN without absorption)", 1),
+    "paddle/absorb_offset": ("m", "active absorption: the paddle's offset from its table, the "
+                             "integral of the correction velocity (NaN without absorption)", 1),
     "surface/time": ("s", "time of the full snapshots", 1),
     "surface/step": ("1", "LAMMPS time step of the full snapshots", 1),
     "surface/x": ("m", "centres of the dx-wide bins x_wall - k dx", 1),
@@ -210,7 +216,8 @@ def write_results(path, *, wall, paddle=None, surface=None, gauges=None, paddle_
     """Write one run's results to `path` (overwritten) and return it.
 
     wall : mapping with every ``wall/*`` name of LAYOUT (e.g. ``WallPressure.results``).
-    paddle : mapping with time, step, x_commanded, x_measured, v_measured, or None.
+    paddle : mapping with time, step, x_commanded, x_measured, v_measured, eta_measured,
+        eta_target, absorb_offset (NaN without absorption), or None.
     surface : mapping with time, step, x, eta, eta_body, or None.
     gauges : mapping with time, step, x, eta (wave gauges), or None.
     paddle_gap : mapping with time, step, y, x_paddle, gap (seawall.reduce.surface.paddle_gap), or None.
@@ -376,7 +383,8 @@ def check_layout(path) -> list[str]:
             if f["wall/valid"].dtype != bool:
                 problems.append("/wall/valid is not boolean")
             npd = f["paddle/time"].shape[0]
-            for name in ("step", "x_commanded", "x_measured", "v_measured"):
+            for name in ("step", "x_commanded", "x_measured", "v_measured", "eta_measured",
+                         "eta_target", "absorb_offset"):
                 if f[f"paddle/{name}"].shape != (npd,):
                     problems.append(f"/paddle/{name} shape mismatch with /paddle/time")
             nt, ny = f["paddle_gap/time"].shape[0], f["paddle_gap/y"].shape[0]
