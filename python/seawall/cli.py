@@ -331,7 +331,8 @@ def _add_validate(sub):
     val.add_argument("--scheme", choices=tuple(SCHEMES),
                      help="run every case with this numerical scheme (default: each scene's)")
     val.add_argument("--case", action="append",
-                     choices=("hydrostatic", "front", "p1", "flume", "goda_wall"),
+                     choices=("hydrostatic", "front", "p1", "flume", "goda_wall", "absorption",
+                              "sea_state", "overtopping"),
                      help="run only this case (repeatable)")
     val.add_argument("--np", type=int, default=None,
                      help="MPI ranks for every case (default: each scene's run.ranks)")

@@ -7,6 +7,9 @@ Cases (each a scene file that models only what it needs):
   flume         piston wavemaker: wave height at 1, 2, 3 wavelengths vs the Biesel target
   goda_wall     non-breaking regular wave on the 1:20 slope: wall pressure vs Goda (2000)
   goda          our Goda (2000) implementation against published check values
+  absorption    the absorbing paddle's reflection coefficient for a wave group coming back
+  sea_state     JONSWAP on the paper's seawall: Hm0 and Tp of the incident waves at the toe
+  overtopping   mean overtopping of a vertical wall vs EurOtop, non-impulsive and impulsive
 
 Every wall-pressure metric is reported for several estimators: the paper's eq. (8) with
 alpha_cut at the wall face, and the Shepard estimator on the face and set back from it by h
@@ -27,17 +30,21 @@ from pathlib import Path
 
 from seawall.studies.harness import CaseReport, Metric
 from seawall.studies.report import Markdown, case_section
+from seawall.studies.validation.absorption import absorption
 from seawall.studies.validation.common import SIZES, case_scene, scene_file
 from seawall.studies.validation.dambreak import dambreak_front, dambreak_p1
 from seawall.studies.validation.flume import flume
 from seawall.studies.validation.goda import goda_reference, goda_wall
 from seawall.studies.validation.hydrostatic import hydrostatic
+from seawall.studies.validation.overtopping import overtopping
+from seawall.studies.validation.sea_state import sea_state
 
 __all__ = ["CASES", "EARLIER_NOTE", "SIZES", "CaseReport", "Metric", "case_scene", "scene_file",
            "validate", "write_report"]
 
 CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1,
-         "flume": flume, "goda_wall": goda_wall}
+         "flume": flume, "goda_wall": goda_wall, "absorption": absorption,
+         "sea_state": sea_state, "overtopping": overtopping}
 
 
 def write_report(reports: list[CaseReport], path: Path, size: str,
