@@ -53,8 +53,8 @@ using namespace FixConst;
 
 FixWavePaddle::FixWavePaddle(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), xoff(nullptr), absorb(0), fluid_groupbit(0), depth(0.0), gravity(0.0),
-    band(0.0), face_offset(0.0), vrest{0.0, 0.0}, drift(0.0), eta_meas(0.0), eta_tgt(0.0),
-    ucorr(0.0)
+    band(0.0), face_offset(0.0), vrest{0.0, 0.0}, drift(0.0), drift_time(0.0), eta_meas(0.0),
+    eta_tgt(0.0), ucorr(0.0)
 {
   int iarg;
   if (narg >= 5 && strcmp(arg[4], "table") == 0) {
@@ -107,10 +107,19 @@ FixWavePaddle::FixWavePaddle(LAMMPS *lmp, int narg, char **arg) :
       if (band <= 0.0) error->all(FLERR, "Fix {} absorb: width = {} must be > 0", style, arg[iarg + 4]);
       absorb = 1;
       iarg += 5;
+    } else if (strcmp(arg[iarg], "drift") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Fix {} keyword drift needs a time constant [time]", style);
+      drift_time = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (drift_time <= 0.0)
+        error->all(FLERR, "Fix {} drift: time constant = {} must be > 0", style, arg[iarg + 1]);
+      iarg += 2;
     } else {
       error->all(FLERR, "Fix {}: unknown keyword {}", style, arg[iarg]);
     }
   }
+  if (drift_time > 0.0 && !absorb)
+    error->all(FLERR, "Fix {} drift corrects the absorption's drift: it needs absorb", style);
   if (absorb && target.empty())
     error->all(FLERR, "Fix {} absorb needs the table form with a third column, the target "
                "elevation at the paddle{}", style,
@@ -232,8 +241,8 @@ void FixWavePaddle::band_volumes(double xface, double *vol) const
    c1 = w/2 + edge^2 / (24 w) and c2 = 3w/2; eta_m is their linear
    extrapolation to the face (a single band's elevation is that of a point w/2
    out: a phase error of k w/2 that reflects waves); the correction
-   u_c = -sqrt(g/h) (eta_m - eta_t(t)); with advance (a time step) the paddle's
-   position gains u_c dt
+   u_c = -sqrt(g/h) (eta_m - eta_t(t)), with keyword drift T also - offset / T;
+   with advance (a time step) the paddle's position gains u_c dt
 ------------------------------------------------------------------------- */
 
 void FixWavePaddle::absorption(double t, bool advance)
@@ -249,6 +258,9 @@ void FixWavePaddle::absorption(double t, bool advance)
   eta_meas = eta1 - c1 * (eta2 - eta1) / (c2 - c1);
   eta_tgt = target.value(t - tstart);
   ucorr = -std::sqrt(gravity / depth) * (eta_meas - eta_tgt);
+  // drift: a slow pull back to the table (a first-order high-pass of the correction with
+  // time constant T), so that the absorption's offset cannot walk off over a long record
+  if (drift_time > 0.0) ucorr -= drift / drift_time;
   if (advance) drift += ucorr * update->dt;
 }
 

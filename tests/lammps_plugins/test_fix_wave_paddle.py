@@ -321,7 +321,7 @@ def write_table3(path) -> str:
     return str(path)
 
 
-def setup_absorbing_paddle(lmp, table: str) -> None:
+def setup_absorbing_paddle(lmp, table: str, extra: str = "") -> None:
     box_2d(lmp, -2, 6, -1, 3, 2)
     lmp.commands_string(f"""
         mass 1 1.0
@@ -338,18 +338,21 @@ def setup_absorbing_paddle(lmp, table: str) -> None:
         group paddle type 1
         group fluid type 2
         set group fluid sph/rho {RHO0}
-        fix pad paddle wave/paddle {LAW['x0']} table {table} absorb fluid {ABS['h']} {ABS['g']} {ABS['width']}
+        fix pad paddle wave/paddle {LAW['x0']} table {table} absorb fluid {ABS['h']} {ABS['g']} {ABS['width']} {extra}
     """)
 
 
-def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path):
+@pytest.mark.parametrize("drift_time", [None, 0.2])
+def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path, drift_time):
     from scipy.interpolate import CubicSpline
 
     cx = CubicSpline(TABLE_T, 0.1 * TABLE_X, bc_type="clamped")
     ce = CubicSpline(TABLE_T, ETA_T, bc_type="clamped")
     n_band = FLUID_X.size * FLUID_Y.size
     lmp = new_lammps()
-    setup_absorbing_paddle(lmp, write_table3(tmp_path / "paddle3.txt"))
+    setup_absorbing_paddle(lmp, write_table3(tmp_path / "paddle3.txt"),
+                           f"drift {drift_time}" if drift_time else "")
+    pull = 1.0 / drift_time if drift_time else 0.0  # the drift keyword: u_c - offset / T
     drift, dt, step = 0.0, 1e-3, 0
     for rho, steps in ((RHO0, 300), (990.0, 300), (985.0, 300)):  # eta_m = 0, 3.3, 4.9 mm
         lmp.command(f"set group fluid sph/rho {rho}")
@@ -357,10 +360,11 @@ def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path):
         for _ in range(steps // 50):
             lmp.command("run 50 pre no post no")
             for k in range(step + 1, step + 51):
-                drift += -np.sqrt(ABS["g"] / ABS["h"]) * (eta_m - ce(k * dt)) * dt
+                before = drift  # the step's correction pulls by the offset it starts from
+                drift += (-np.sqrt(ABS["g"] / ABS["h"]) * (eta_m - ce(k * dt)) - pull * before) * dt
             step += 50
             t = sim_time(lmp)
-            u_c = -np.sqrt(ABS["g"] / ABS["h"]) * (eta_m - ce(t))
+            u_c = -np.sqrt(ABS["g"] / ABS["h"]) * (eta_m - ce(t)) - pull * before
             x = positions_by_id(lmp)[:4, 0]
             v = np.array(lmp.numpy.extract_atom("v"), copy=True)
             ids = np.array(lmp.numpy.extract_atom("id"), copy=True)
@@ -371,6 +375,8 @@ def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path):
             assert lmp.extract_fix("pad", 0, 1, 3) == pytest.approx(float(ce(t)), abs=1e-15)
             assert lmp.extract_fix("pad", 0, 1, 4) == pytest.approx(drift, abs=1e-14)
     assert abs(drift) > 1e-3  # the correction moved the paddle by millimetres
+    if drift_time:  # pulled back: the offset settles at -T sqrt(g/h) (eta_m - eta_t)
+        assert abs(drift) < 1.2 * drift_time * np.sqrt(ABS["g"] / ABS["h"]) * abs(eta_m)
     lmp.close()
 
 
@@ -450,6 +456,10 @@ def test_absorb_errors_name_the_problem(tmp_path):
          "absorb needs the table form with a third column"),
         (f"fix pad paddle wave/paddle 1.6 table {three} absorb fluid 1 9.81",
          "absorb needs 4 values"),
+        (f"fix pad paddle wave/paddle 1.6 table {three} absorb fluid 1 9.81 0.5 drift 0",
+         "drift: time constant = 0 must be > 0"),
+        (f"fix pad paddle wave/paddle 1.6 table {three} drift 5",
+         "drift corrects the absorption's drift: it needs absorb"),
         (f"fix pad paddle wave/paddle 1.6 table {three} absorb water 1 9.81 0.5",
          "fluid group water does not exist"),
         (f"fix pad paddle wave/paddle 1.6 table {three} absorb fluid 0 9.81 0.5",
