@@ -87,7 +87,8 @@ def test_the_reducer_gives_the_tables_commanded_position(table_run):
 @pytest.fixture(scope="module")
 def absorbing_run(table_run, tmp_path_factory):
     """The same tank and sea state with active absorption (paddle.absorb)."""
-    scene = table_run[0].replace({"paddle.absorb": True, "paddle.absorb_band": 0.4})
+    scene = table_run[0].replace({"paddle.absorb": True, "paddle.absorb_band": 0.4,
+                                  "paddle.absorb_drift": 0.5})
     out = tmp_path_factory.mktemp("absorbing_run")
     run_scene(scene, out, ranks=1, timeout=600)
     return scene, RunDir(out)
@@ -100,7 +101,8 @@ def test_absorption_reaches_fix_wave_paddle_and_paddle_dat(absorbing_run):
     line = (f"fix pad paddle wave/paddle {scene.geometry.x0} table {PADDLE_TABLE} start 0.0 "
             "absorb fluid ")
     args = [ln[len(line):].split() for ln in log.splitlines() if ln.startswith(line)]
-    assert [[float(a) for a in arg] for arg in args] == [[h, scene.fluid.g, 0.4]]
+    assert [arg[3] for arg in args] == ["drift"]
+    assert [[float(a) for a in arg[:3] + arg[4:]] for arg in args] == [[h, scene.fluid.g, 0.4, 0.5]]
     rows = np.loadtxt(rd / PADDLE_TABLE, comments="#")
     np.testing.assert_array_equal(rows[:, 2], scene_series(scene).eta)
     pad = read_paddle(rd.paddle_dat)
@@ -110,9 +112,12 @@ def test_absorption_reaches_fix_wave_paddle_and_paddle_dat(absorbing_run):
     x_tab = ps.table_position(pad["time"], t, x, scene.geometry.x0)
     np.testing.assert_allclose(pad["x_measured"], x_tab + pad["absorb_offset"], rtol=0,
                                atol=1e-11)
+    # the drift's pull uses the offset the step starts from: paddle.dat's of the row before
+    # (rows every probe_every steps) is close, not equal, so the pull is bounded, not matched
     u_c = -np.sqrt(scene.fluid.g / h) * (pad["eta_measured"] - pad["eta_target"])
-    np.testing.assert_allclose(pad["v_measured"] - ps.table_velocity(pad["time"], t, x),
-                               u_c, rtol=0, atol=1e-10)
+    pull = pad["v_measured"] - ps.table_velocity(pad["time"], t, x) - u_c
+    np.testing.assert_allclose(pull, -pad["absorb_offset"] / 0.5, rtol=0,
+                               atol=2e-3 * np.abs(pad["v_measured"]).max() + 1e-9)
     np.testing.assert_allclose(pad["eta_target"],
                                np.interp(pad["time"], t, rows[:, 2]), rtol=0, atol=2e-4)
     # it acted: the water in front of the paddle follows the target only roughly
@@ -120,7 +125,7 @@ def test_absorption_reaches_fix_wave_paddle_and_paddle_dat(absorbing_run):
     # and eta_measured is the elevation there, not noise: it follows the target's sign
     assert np.corrcoef(pad["eta_measured"], pad["eta_target"])[0, 1] > 0.5
     rec = json.loads(rd.run_json.read_text())["derived"]["paddle"]
-    assert rec["absorb"] is True and rec["absorb_band"] == 0.4
+    assert rec["absorb"] is True and rec["absorb_band"] == 0.4 and rec["absorb_drift"] == 0.5
 
 
 def test_the_paddle_without_absorption_writes_no_absorption_columns(table_run):

@@ -367,6 +367,7 @@ BAD_VARS = [
     ("overtop", "2", "must be 0 (off) or 1"),
     ("overtop_deleted", "-1", "must be a whole number >= 0"),
     ("paddle_absorb", "-1", "must be >= 0 m"), ("paddle_absorb", "0.5", "must be 0 unless"),
+    ("paddle_drift", "-1", "must be >= 0 s"), ("paddle_drift", "5", "must be 0 without absorption"),
     ("paddle_pmin", "10", "must be in (-B, 0] Pa"), ("paddle_pmin", "-1e9", "must be in (-B, 0] Pa"),
     ("overtop_deleted", "2.5", "must be a whole number >= 0"),
     ("balance", "2", "must be 0 (brick) or 1"),

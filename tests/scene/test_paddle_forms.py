@@ -196,6 +196,8 @@ def test_absorption_adds_the_target_elevation_and_the_band(jonswap, tmp_path):
     assert float(v["paddle_absorb"]) == 0.5 * _depth(s)  # the default band: half the depth
     assert float(lammps_vars(jonswap)["paddle_absorb"]) == 0.0
     assert float(lammps_vars(s.replace({"paddle.absorb_band": 0.8}))["paddle_absorb"]) == 0.8
+    assert lammps_vars(s)["paddle_drift"] == "0.0"
+    assert lammps_vars(s.replace({"paddle.absorb_drift": 50.0}))["paddle_drift"] == "50.0"
     rec = paddle_record(s)
     assert rec["absorb"] is True and rec["absorb_band"] == 0.5 * _depth(s)
     write_paddle_table(s, RunDir(tmp_path))
@@ -234,6 +236,9 @@ def test_a_regular_paddle_with_absorption_runs_its_law_from_a_table():
     ({"paddle.absorb": True, "paddle.absorb_band": 5.5}, "paddle.absorb_band",
      "must be in [2 resolution.dx, geometry.L / 4]"),
     ({"paddle.absorb": 1}, "paddle.absorb", "must be true or false"),
+    ({"paddle.absorb_drift": 20.0}, "paddle.absorb_drift", "only with paddle.absorb = true"),
+    ({"paddle.absorb": True, "paddle.absorb_drift": -1.0}, "paddle.absorb_drift",
+     "must be > 0 s"),
 ])
 def test_a_bad_absorption_field_is_named_with_its_rule(jonswap, changes, field, rule):
     got = problems(jonswap, changes)

@@ -75,7 +75,7 @@ def paddle_record(scene: Scene) -> dict | None:
     if form == "series":
         rec["series_sha256"] = hashlib.sha256(Path(p.series_file).read_bytes()).hexdigest()
     if absorbs(p):
-        rec.update(absorb=True, absorb_band=absorb_band(scene))
+        rec.update(absorb=True, absorb_band=absorb_band(scene), absorb_drift=p.absorb_drift)
     return rec
 
 

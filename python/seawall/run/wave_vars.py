@@ -17,7 +17,7 @@ LAMMPS_VAR_NAMES = (
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
     "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "walldump", "gauge_sel",
     "guard_mach", "kernel", "diffusion", "delta", "integrator", "guard_energy", "overtop",
-    "paddle_table", "paddle_pmin", "paddle_absorb",
+    "paddle_table", "paddle_pmin", "paddle_absorb", "paddle_drift",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -40,7 +40,8 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
     absorption: seawall.scene.paddle.uses_table) gives ``paddle_table`` the table's file
     name in the run directory (the runner writes it), A its largest |displacement| (for
     wave.in's tank checks) and lambda, omega "0.0"; otherwise ``paddle_table`` is "none".
-    ``paddle_absorb`` is absorb's band width [m], "0.0" without absorption.
+    ``paddle_absorb`` is absorb's band width [m], "0.0" without absorption, ``paddle_drift``
+    its drift time constant [s], "0.0" for none.
     Units SI, as in the scene.
     """
     d = derived(scene)
@@ -80,6 +81,7 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "paddle_table": PADDLE_TABLE if table else "none",
         "paddle_pmin": scene.walls.paddle_suction,
         "paddle_absorb": absorb_band(scene) if absorbs(p) else 0.0,
+        "paddle_drift": p.absorb_drift if absorbs(p) and p.absorb_drift else 0.0,
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: v if isinstance(v, str) else _lmp(v) for k, v in out.items()}

@@ -60,6 +60,12 @@ def section(c: Checks) -> None:
     c.check("paddle.absorb_band",
             lambda: v("paddle.absorb_band") is None or v("paddle.absorb_band") > 0.0,
             "must be > 0 m")
+    c.check("paddle.absorb_drift", lambda: v("paddle.absorb_drift") is None
+            or v("paddle.absorb") is True, "corrects paddle.absorb's drift: give it only with "
+            "paddle.absorb = true")
+    c.check("paddle.absorb_drift",
+            lambda: v("paddle.absorb_drift") is None or v("paddle.absorb_drift") > 0.0,
+            "must be > 0 s")
     c.check("paddle.absorb", lambda: not (v("paddle.absorb") and c.form == "series"
                                           and v("paddle.series_kind") != "elevation"),
             "needs the target elevation at the paddle, which a series of displacements does "

@@ -199,6 +199,9 @@ class PaddleLaw(_Section):
                  whose volumes give the elevation at the face (absorb; the plugin's doc
                  page fix_wave_paddle.rst); default half the still-water depth
                  at the paddle, at least 4 dx (scene.paddle.absorb_band); in [2 dx, L / 4].
+    absorb_drift time constant [s] of the absorbing paddle's pull back to its table
+                 (fix wave/paddle drift), > 0; default none: no pull.  Ten peak periods
+                 leave the wave band absorbed and keep a long record's offset bounded.
     t_start      time the paddle starts moving [s] (every form).
 
     Note: lam = 0 is rejected although fix wave/paddle accepts it: then 1 - exp(0 tau) = 0 for
@@ -232,6 +235,8 @@ class PaddleLaw(_Section):
                               "bool?")
     absorb_band: float | None = num("m", "width of absorb's elevation band (default depth / 2)",
                                     None, "float?")
+    absorb_drift: float | None = num("s", "absorb's drift time constant (default: none)", None,
+                                     "float?")
     t_start: float = num("s", "time the paddle starts", 0.0)
 
 
