@@ -29,7 +29,7 @@ def table_run(tmp_path_factory):
         "geometry.L": 4.0, "geometry.slope": 0.0, "geometry.ds": 1.0, "geometry.wall_height": 2.0,
         "geometry.paddle_height": 2.0, "geometry.headroom": 1.5, "resolution.dx": 0.1,
         "paddle.Hs": 0.1, "paddle.Tp": 1.5, "paddle.ramp": 0.5, "paddle.n_components": 32,
-        "paddle.duration": T_END, "paddle.absorb": False,
+        "paddle.duration": T_END, "paddle.absorb": False, "paddle.absorb_drift": None,
         "time.t_end": T_END, "output.snapshot_interval": 0.0, "output.restart_interval": 0.0,
         "output.gauges": None, "output.probe_rate": 20.0, "output.probe_spacing": 0.5,
         "run.ranks": 1})

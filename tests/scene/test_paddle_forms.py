@@ -20,7 +20,7 @@ JONSWAP = SCENES / "seawall_jonswap.toml"
 @pytest.fixture(scope="module")
 def jonswap():
     """seawall_jonswap without its absorption (the forms' tests; absorption's own below)."""
-    return load_scene(JONSWAP).replace({"paddle.absorb": None})
+    return load_scene(JONSWAP).replace({"paddle.absorb": None, "paddle.absorb_drift": None})
 
 
 def problems(scene, changes) -> dict[str, str]:

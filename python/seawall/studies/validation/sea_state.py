@@ -97,6 +97,9 @@ def shoaling(scene: Scene, h_from: float, h_to: float) -> float:
 def sea_state(size: str, out_dir: Path, scheme: str | None = None,
               ranks: int | None = None) -> CaseReport:
     scene = case_scene("sea_state", "seawall_jonswap", size, scheme=scheme, ranks=ranks)
+    # the sea state as long as the run: its Hm0 and Tp need many more waves than the scene's
+    # 60 s show (a 30 s window of it holds 4 std = 0.49 m of its Hs = 0.8 m)
+    scene = scene.replace({"paddle.duration": scene.time.t_end})
     run_dir, wall = run(scene, out_dir / "sea_state")
     res = read_results(reduce_run(run_dir))
     rep = CaseReport("sea_state", "JONSWAP sea state: Hm0 and peak period of the incident "
