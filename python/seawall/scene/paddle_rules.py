@@ -107,4 +107,5 @@ def absorption(c: Checks) -> None:
     c.check("paddle.absorb_band", lambda: v("paddle.absorb_band") is None
             or 2.0 * v("resolution.dx") <= v("paddle.absorb_band") <= 0.25 * v("geometry.L"),
             f"must be in [2 resolution.dx, geometry.L / 4] = [{2.0 * (v('resolution.dx') or 0):g}"
-            f", {0.25 * (v('geometry.L') or 0):g}] m (the two bands reach 2 absorb_band)", "resolution.dx", "geometry.L")
+            f", {0.25 * (v('geometry.L') or 0):g}] m (the two bands reach 2 absorb_band)",
+            "resolution.dx", "geometry.L")

@@ -41,8 +41,8 @@ def validate(s) -> list[Problem]:
     order; empty if it is valid."""
     c = _Checks()
     _types(c, s)
-    for section_rules in (_geometry, _fluid, _resolution, paddle_rules.section, _walls, _time, _output, _run,
-                          _guard, _scheme):
+    for section_rules in (_geometry, _fluid, _resolution, paddle_rules.section, _walls, _time,
+                          _output, _run, _guard, _scheme):
         section_rules(c)
     for cross_rules in (paddle_rules.series, _tank, _probes, _levels, _spacing, _rates,
                         paddle_rules.absorption):
