@@ -104,6 +104,20 @@ def test_f_1_250_from_a_weibull_fit_with_fewer_waves():
     assert f_one_in([1.0, 2.0]) == (pytest.approx(math.nan, nan_ok=True), "none")
 
 
+def test_f_1_250_counts_the_waves_below_still_water_but_fits_those_above():
+    # the 100 Weibull peaks above and 25 waves whose force stays below still water: 1/250 of
+    # the 125 waves is 1/200 of those above
+    k, lam, n = 1.6, 30_000.0, 100
+    p = (np.arange(1, n + 1) - 0.5) / n
+    above = FS + lam * (-np.log1p(-p)) ** (1 / k)
+    peaks = np.concatenate([FS - np.linspace(100.0, 2000.0, 25), above])
+    value, method = f_one_in(peaks, FS)
+    assert method == "weibull"
+    assert value == pytest.approx(FS + lam * math.log(200) ** (1 / k), rel=0.03)
+    assert value < f_one_in(above, FS)[0]  # more waves, the same largest: a lower 1/250
+    assert f_one_in(np.r_[FS - 1.0, FS + 1.0, FS + 2.0], FS)[1] == "none"  # 2 above
+
+
 def test_bad_records_are_refused():
     t = np.arange(10.0)
     with pytest.raises(ValueError, match="same length"):

@@ -8,8 +8,10 @@ Choices (docs/results-format.md repeats them):
 * Still water before the waves: the first wave front cannot reach the wall before half the
   shallow-water travel time from the paddle, t_s = 0.5 (x_wall - x0) / sqrt(g d_paddle); the
   mean force before t_s is the still-water force of :class:`WaveImpacts`, and the impacts
-  are counted from t_s; cuts between waves are at least half a paddle period apart.  A run without frames before t_s takes the hydrostatic force over
-  the probes.
+  are counted from t_s (a jonswap or series paddle's: from t_s + its taper, t_start +
+  ramp); cuts between waves are at least half a paddle period apart (a jonswap paddle's:
+  half its Tp).  A run without frames before t_s takes the hydrostatic force over the
+  probes.
 * The gauges' window starts when the shallow-water front has passed the farthest gauge; the
   depth of the split is the mean still-water depth at the gauges.
 * EurOtop is evaluated with Hm0 and Tm-1,0 of the incident spectrum at the gauges and the
@@ -70,17 +72,21 @@ def impacts_group(wall, d: dict, scene: dict):
     else:
         z, hs = np.asarray(wall["z"]), np.asarray(wall["hydrostatic"])
         f_static = float(np.trapezoid(hs, z)) if z.size > 1 else 0.0
-    if (t >= ts).sum() < 3:
-        return None, []
     law = d.get("paddle") or {}
-    min_period = math.pi / law["omega"] if law.get("omega") else None  # half the paddle's
+    # a sea state's taper makes small waves: count from its end (as it reaches the wall)
+    t_count = ts + float(law.get("t_start", 0.0)) + float(law.get("ramp", 0.0) or 0.0)
+    if (t >= t_count).sum() < 3:
+        return None, []
+    # cuts at least half the paddle's period apart (a sea state's: half its peak period)
+    min_period = (math.pi / law["omega"] if law.get("omega")
+                  else 0.5 * law["Tp"] if law.get("Tp") else None)
     r = WaveImpacts(t, F, wall["pressure_shepard"], wall["z"], f_static=f_static,
-                    t_from=ts, min_period=min_period).run().results
+                    t_from=t_count, min_period=min_period).run().results
     if r.n_waves < 2:  # a short record, not a fault: /impacts says present = False
         return None, []
     data = {k: r[k] for k in r.units}
     data["attrs"] = {"F_1_250_method": r.F_1_250_method, "force": "force_shepard",
-                     "t_from_s": ts,
+                     "t_from_s": t_count,
                      "min_period_s": float(min_period) if min_period else float("nan")}
     return data, []
 

@@ -21,9 +21,12 @@ Per wave, with F_s the still-water force [N/m]:
 
 Over the run: F_1/250 [N/m], the force exceeded by one wave in 250: with 250 waves or more,
 the empirical quantile of the peaks at exceedance probability 1/250 (Weibull plotting
-positions k / (n + 1)); with fewer (but at least 3), the 1 - 1/250 quantile of a
-two-parameter Weibull distribution fitted by maximum likelihood to the peaks above still
-water F_p - F_s (Rayleigh is its shape 2), plus F_s; ``F_1_250_method`` says which.  p_max
+positions k / (n + 1)); with fewer, a two-parameter Weibull distribution (Rayleigh is its
+shape 2) fitted by maximum likelihood to the excess F_p - F_s of the peaks above still
+water, at least 3 of them: an irregular sea has waves whose largest force stays below F_s
+(a trough at the wall), which count as waves but not in the fit, so the fit's quantile is
+taken at the exceedance n / n_above / 250 (1/250 of all the waves), plus F_s;
+``F_1_250_method`` says which.  p_max
 [Pa] is the largest pressure of the record (valid probes only), with its time and height.
 """
 
@@ -172,15 +175,18 @@ def _excess_integral(t, g):
 def f_one_in(peaks, f_static=0.0, exceedance: float = EXCEEDANCE) -> tuple[float, str]:
     """(the force exceeded by a fraction `exceedance` of the waves [N/m], the estimator):
     "empirical" with at least 1/exceedance peaks, "weibull" (a two-parameter Weibull fit to
-    the peaks above f_static) with 3 or more, NaN and "none" with fewer (module docstring)."""
+    the peaks above f_static, 3 or more of them), NaN and "none" otherwise (module
+    docstring)."""
     peaks = np.asarray(peaks, float)
     n = peaks.size
     if n >= 1.0 / exceedance:
         return float(np.quantile(peaks, 1.0 - exceedance, method="weibull")), "empirical"
     excess = peaks - f_static
-    if n < 3 or np.any(excess <= 0):
+    excess = excess[excess > 0]
+    if excess.size < 3:
         return math.nan, "none"
     from scipy.stats import weibull_min
 
     shape, _, scale = weibull_min.fit(excess, floc=0.0)
-    return float(f_static + scale * (-math.log(exceedance)) ** (1.0 / shape)), "weibull"
+    p = exceedance * n / excess.size  # of the waves above still water
+    return float(f_static + scale * (-math.log(p)) ** (1.0 / shape)), "weibull"
