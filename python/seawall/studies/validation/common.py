@@ -20,11 +20,11 @@ from seawall.scene import Scene, derived, load_scene
 # (dx [m], t_end [s]) per case and size; "full" gives the documented numbers
 SIZES = {
     "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8),
-           "flume": (1.0 / 30.0, 15.0), "goda_wall": (0.2, 22.0), "absorption": (0.04, 22.0),
+           "flume": (1.0 / 30.0, 15.0), "goda_wall": (0.2, 22.0), "absorption": (0.04, 28.0),
            "sea_state": (0.2, 300.0), "overtopping_non-impulsive": (0.05, 90.0),
            "overtopping_impulsive": (0.05, 100.0)},
     "full": {"hydrostatic": (0.01, 40.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
-             "flume": (0.025, 15.0), "goda_wall": (0.1, 22.0), "absorption": (0.02, 22.0),
+             "flume": (0.025, 15.0), "goda_wall": (0.1, 22.0), "absorption": (0.02, 28.0),
              "sea_state": (0.1, 300.0), "overtopping_non-impulsive": (0.025, 90.0),
              "overtopping_impulsive": (0.025, 100.0)},
 }
