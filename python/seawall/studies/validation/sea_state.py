@@ -107,6 +107,7 @@ def sea_state(size: str, out_dir: Path, scheme: str | None = None,
                      scene.resolution.dx, geometry.particle_counts(scene)["total"], wall,
                      run_dir=run_dir)
     rep.metrics += toe_metrics(scene, res, out_dir / "sea_state.png")
+    rep.figures.append(out_dir / "sea_state.png")
     s = settings(scene.paddle, scene.time.t_end)
     rep.notes.append(f"Hs = {s['Hs']:g} m, Tp = {s['Tp']:g} s, gamma {s['gamma']:g}, "
                      f"{s['duration']:g} s with {s['ramp']:g} s tapers, seed {s['seed']}; "
