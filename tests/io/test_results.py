@@ -144,3 +144,18 @@ def test_write_results_rejects_wrong_shapes_and_leaves_no_file(run_dir, tmp_path
     with pytest.raises(ValueError, match="wall/z must be 1-D"):
         res.write_results(out, wall=wall)
     assert not out.exists() and not (tmp_path / "bad.h5.tmp").exists()
+
+
+def test_a_paddle_without_absorption_data_gets_nan_and_other_gaps_are_refused(run_dir, tmp_path):
+    r = res.read_results(reduce_run(run_dir))
+    wall = {k.split("/", 1)[1]: v for k, v in r.items() if k.startswith("wall/")}
+    paddle = {k.split("/", 1)[1]: v for k, v in r.items() if k.startswith("paddle/")}
+    for name in ("eta_measured", "eta_target", "absorb_offset"):
+        del paddle[name]
+    out = res.write_results(tmp_path / "a.h5", wall=wall, paddle=paddle)
+    back = res.read_results(out)
+    assert np.isnan(back["paddle/absorb_offset"]).all()
+    assert back["paddle/absorb_offset"].shape == back["paddle/time"].shape
+    del paddle["x_measured"]
+    with pytest.raises(ValueError, match=r"paddle data lacks \['x_measured'\]"):
+        res.write_results(tmp_path / "b.h5", wall=wall, paddle=paddle)

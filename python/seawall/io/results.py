@@ -156,6 +156,8 @@ LAYOUT = {
                        "proverbs_class)", 0),
 }
 
+NAN_IF_ABSENT = ("paddle/eta_measured", "paddle/eta_target", "paddle/absorb_offset")
+"""Datasets a group's data may leave out: written as NaN on the group's time."""
 GROUPS = ("wall", "paddle", "surface", "paddle_gap", "gauges", "overtopping", "impacts",
           "reflection", "design")
 ROOT_ATTRS = ("format", "format_version", "scene_json", "versions_json", "created",
@@ -192,6 +194,10 @@ def _group_data(group: str, data):
     if data is None:
         return False, {n: np.zeros((0,) * LAYOUT[f"{group}/{n}"][2]) if LAYOUT[f"{group}/{n}"][2]
                        else np.array(np.nan) for n in names}
+    data = dict(data)
+    for n in names:  # a run without absorption (or a reducer from before it) gives them NaN
+        if n not in data and f"{group}/{n}" in NAN_IF_ABSENT:
+            data[n] = np.full(np.shape(data["time"]), np.nan)
     missing = [n for n in names if n not in data]
     if missing:
         raise ValueError(f"write_results: {group} data lacks {missing}")
