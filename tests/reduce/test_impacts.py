@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from seawall.reduce.impacts import WaveImpacts, f_one_in
+from seawall.reduce.impacts import WaveImpacts, f_one_in, f_one_in_spread
 
 DT = 0.001
 FS = 40_000.0  # N/m, still-water force
@@ -128,3 +128,14 @@ def test_bad_records_are_refused():
         WaveImpacts(t, np.zeros(10), t_from=8.5)
     with pytest.raises(ValueError, match=r"pressure must be \[time, z\]"):
         WaveImpacts(t, np.zeros(10), np.zeros((10, 2)), [1.0])
+
+
+def test_the_spread_of_f_1_250_shrinks_with_more_waves():
+    # Weibull peaks (shape 1.6, 30 kN/m above FS): 4x the waves, about half the spread
+    rng = np.random.default_rng(2)
+    few = FS + 30_000.0 * rng.weibull(1.6, 40)
+    many = FS + 30_000.0 * rng.weibull(1.6, 160)
+    s_few, s_many = (f_one_in_spread(p, FS, resamples=100) for p in (few, many))
+    assert 0.3 < s_many / s_few < 0.8
+    assert s_few == f_one_in_spread(few, FS, resamples=100)  # seeded: the same resamples
+    assert math.isnan(f_one_in_spread([FS + 1.0, FS + 2.0], FS))

@@ -190,3 +190,16 @@ def f_one_in(peaks, f_static=0.0, exceedance: float = EXCEEDANCE) -> tuple[float
     shape, _, scale = weibull_min.fit(excess, floc=0.0)
     p = exceedance * n / excess.size  # of the waves above still water
     return float(f_static + scale * (-math.log(p)) ** (1.0 / shape)), "weibull"
+
+
+def f_one_in_spread(peaks, f_static=0.0, exceedance: float = EXCEEDANCE, *,
+                    resamples: int = 400, seed: int = 0) -> float:
+    """The sampling error [N/m] of :func:`f_one_in` from this record's waves: the standard
+    deviation of the estimate over bootstrap resamples of the peaks (drawn with replacement,
+    numpy default_rng(seed)); NaN where fewer than 3 of the resamples give a value."""
+    peaks = np.asarray(peaks, float)
+    rng = np.random.default_rng(seed)
+    values = [f_one_in(rng.choice(peaks, peaks.size), f_static, exceedance)[0]
+              for _ in range(resamples)]
+    values = np.asarray([v for v in values if math.isfinite(v)])
+    return float(values.std(ddof=1)) if values.size >= 3 else math.nan
