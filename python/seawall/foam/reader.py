@@ -18,7 +18,6 @@ import numpy as np
 
 from seawall.foam.case import FOAM_JSON, MAX_CO, RESULTS_H5, paddle_depth
 from seawall.foam.mesh import THICKNESS, column_centres, column_edges, plan_mesh
-from seawall.io.paddle import ABSORB_COLUMNS
 from seawall.model.paddle import paddle_position
 from seawall.scene import Scene, derived, geometry
 
@@ -188,8 +187,7 @@ def _paddle(case: Path, scene: Scene) -> dict | None:
     return {"time": tq, "step": np.arange(1, tq.size + 1, dtype=np.int64),
             "x_commanded": paddle_position(tq, x0, law.amplitude, law.lam, law.omega,
                                            law.t_start),
-            "x_measured": x, "v_measured": v,
-            **{k: np.full(tq.shape, np.nan) for k in ABSORB_COLUMNS}}
+            "x_measured": x, "v_measured": v}  # no absorption: results.h5 writes it NaN
 
 
 def _surface(case: Path, scene: Scene, t: np.ndarray) -> dict | None:

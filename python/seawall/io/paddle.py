@@ -12,16 +12,14 @@ def read_paddle(path):
     """paddle.dat (fix ave/time: step, time [s], x [m], v [m/s]; with active absorption also
     eta_measured, eta_target [m] and absorb_offset [m], fix wave/paddle's f_ID[3..5]) -> dict
     of arrays (the absorption's NaN without it)."""
-    a = read_columns(path, ("step", "time", "x", "v"),
+    names = ("step", "time", "x", "v") + (ABSORB_COLUMNS if _columns(path) >= 7 else ())
+    a = read_columns(path, names,
                      "; a fix ave/time 'format' without a leading space (e.g. '%.12g' instead "
                      "of ' %.12g') runs the numbers together")
     out = {"step": a[:, 0].astype(np.int64), "time": a[:, 1], "x_measured": a[:, 2],
            "v_measured": a[:, 3]}
-    if a.shape[0] and _columns(path) >= 7:
-        b = read_columns(path, ("step", "time", "x", "v", "eta_m", "eta_t", "offset"))
-        out.update(eta_measured=b[:, 4], eta_target=b[:, 5], absorb_offset=b[:, 6])
-    else:
-        out.update({k: np.full(a.shape[0], np.nan) for k in ABSORB_COLUMNS})
+    for k, name in enumerate(ABSORB_COLUMNS, start=4):
+        out[name] = a[:, k] if a.shape[1] > k else np.full(a.shape[0], np.nan)
     return out
 
 

@@ -54,18 +54,12 @@ def section(c: Checks) -> None:
     c.check("paddle.ramp", lambda: v("paddle.ramp") is None or v("paddle.ramp") >= 0.0,
             "must be >= 0 s")
     c.check("paddle.t_start", lambda: v("paddle.t_start") >= 0.0, "must be >= 0 s")
-    c.check("paddle.absorb_band", lambda: v("paddle.absorb_band") is None
-            or v("paddle.absorb") is True, "is the band of paddle.absorb: give it only with "
-            "paddle.absorb = true")
-    c.check("paddle.absorb_band",
-            lambda: v("paddle.absorb_band") is None or v("paddle.absorb_band") > 0.0,
-            "must be > 0 m")
-    c.check("paddle.absorb_drift", lambda: v("paddle.absorb_drift") is None
-            or v("paddle.absorb") is True, "corrects paddle.absorb's drift: give it only with "
-            "paddle.absorb = true")
-    c.check("paddle.absorb_drift",
-            lambda: v("paddle.absorb_drift") is None or v("paddle.absorb_drift") > 0.0,
-            "must be > 0 s")
+    for n, what, unit in (("absorb_band", "is the band of paddle.absorb", "m"),
+                          ("absorb_drift", "corrects paddle.absorb's drift", "s")):
+        f = f"paddle.{n}"
+        c.check(f, lambda f=f: v(f) is None or v("paddle.absorb") is True,
+                f"{what}: give it only with paddle.absorb = true")
+        c.check(f, lambda f=f: v(f) is None or v(f) > 0.0, f"must be > 0 {unit}")
     c.check("paddle.absorb", lambda: not (v("paddle.absorb") and c.form == "series"
                                           and v("paddle.series_kind") != "elevation"),
             "needs the target elevation at the paddle, which a series of displacements does "

@@ -51,7 +51,7 @@ def test_paddle_split_returns_the_ratio_of_the_leaving_to_the_arriving_wave(scen
         w = 2 * np.pi * f * (t[:, None] - t_first)
         eta += a * np.cos(w + k * x + phi) + kr * a * np.cos(w - k * x + psi)
     res = {"gauges/time": t, "gauges/eta": eta, "gauges/x": x,
-           "paddle/x_measured": np.zeros(3), "paddle/x_commanded": np.zeros(3)}
+           "paddle/absorb_offset": np.zeros(3)}
     out = paddle_split(scene, res)
     assert out["Kr"] == pytest.approx(kr, abs=1e-9)
     np.testing.assert_allclose(out["Kr_f"], kr, atol=1e-9)

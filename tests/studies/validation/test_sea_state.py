@@ -53,7 +53,7 @@ def test_toe_metrics_find_the_shoaled_target_in_a_linear_record(scene, tmp_path)
         eta += ks * ai * env * (np.cos(om * t[:, None] - k * (x - g.x0) + pi)
                                 + 0.4 * np.cos(om * t[:, None] + k * (x - g.x0) + pi + 1.0))
     res = {"gauges/time": t, "gauges/eta": eta, "gauges/x": x,
-           "paddle/x_measured": np.zeros(2), "paddle/x_commanded": np.zeros(2)}
+           "paddle/absorb_offset": np.zeros(2)}
     metrics = toe_metrics(scene, res, tmp_path / "fig.png")
     metric = lambda start: next(m for m in metrics if m.name.startswith(start))  # noqa: E731
     hm0 = metric("Hm0 incident at the toe / target")

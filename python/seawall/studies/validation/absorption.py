@@ -22,11 +22,11 @@ import numpy as np
 from seawall.io.results import read_results
 from seawall.model import waves
 from seawall.reduce.reduction import reduce_run
-from seawall.reduce.reflection import Reflection
 from seawall.scene import Scene, geometry
 from seawall.scene.paddle import absorb_band, settings
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import case_scene, run, save_figure
+from seawall.studies.validation.common import (case_scene, gauge_split, largest_offset, run,
+                                               save_figure)
 
 KR_TARGET = 0.1
 """The paddle's reflection coefficient with absorption on must stay below this."""
@@ -98,15 +98,11 @@ def paddle_split(scene: Scene, res) -> dict:
     g = scene.geometry
     depth = float(geometry.still_water_depth(scene, g.x0))
     fp = 1.0 / settings(scene.paddle, scene.time.t_end)["Tp"]
-    t0, t1 = window(scene)
-    r = Reflection(res["gauges/time"], res["gauges/eta"], res["gauges/x"], depth=depth,
-                   t_from=t0, t_to=t1, f_range=(F_BAND[0] * fp, F_BAND[1] * fp),
-                   g=scene.fluid.g).run().results
+    r = gauge_split(scene, res, window(scene), depth, F_BAND)
     # Reflection's "incident" travels towards +x: away from the paddle
     kh = np.array([waves.wavenumber(1.0 / f, depth, scene.fluid.g) * depth for f in r.f])
     theory = np.array([waves.shallow_absorber_reflection(k) for k in kh])
     weight = np.nan_to_num(r.S_reflected)
-    offset = np.asarray(res["paddle/x_measured"]) - np.asarray(res["paddle/x_commanded"])
     return {"Kr": r.Hm0_incident / r.Hm0_reflected, "Hm0_in": r.Hm0_reflected,
             "Hm0_out": r.Hm0_incident, "f": r.f, "kh": (kh.min(), kh.max()),
             "kh_peak": waves.wavenumber(1.0 / fp, depth, scene.fluid.g) * depth,
@@ -114,7 +110,7 @@ def paddle_split(scene: Scene, res) -> dict:
             "Kr_theory": float(np.sqrt(np.sum(weight * theory ** 2) / np.sum(weight))),
             "excluded": r.excluded_energy, "t": np.asarray(res["gauges/time"]),
             "eta": np.asarray(res["gauges/eta"])[:, 0],
-            "offset_max": float(np.nanmax(np.abs(offset))) if offset.size else math.nan,
+            "offset_max": largest_offset(res),
             "band": absorb_band(scene)}
 
 

@@ -3,6 +3,7 @@ the wall-pressure estimators every wall-pressure metric is reported for."""
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -11,11 +12,13 @@ import numpy as np
 from seawall.io.results import read_results
 from seawall.reduce.estimators import estimator_series
 from seawall.reduce.reduction import reduce_run
+from seawall.reduce.reflection import Reflection
 from seawall.run.log import parse_thermo
 from seawall.run.pipeline import run_scene
 from seawall.run.rundir import WALL_DUMP, RunDir
 from seawall.run.runtime import repo_root
 from seawall.scene import Scene, derived, load_scene
+from seawall.scene.paddle import settings
 
 # (dx [m], t_end [s]) per case and size; "full" gives the documented numbers
 SIZES = {
@@ -84,6 +87,24 @@ def save_figure(fig, path: Path) -> Path:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def gauge_split(scene: Scene, res, window: tuple[float, float], depth: float,
+                band: tuple[float, float]):
+    """Mansard & Funke's incident/reflected split (seawall.reduce.reflection) of a run's gauges
+    (results.h5 /gauges, `res`) over window (t_from, t_to) [s] at depth [m], over band (lo,
+    hi) in units of the jonswap or series paddle's peak frequency 1 / Tp: the results."""
+    fp = 1.0 / settings(scene.paddle, scene.time.t_end)["Tp"]
+    return Reflection(res["gauges/time"], res["gauges/eta"], res["gauges/x"], depth=depth,
+                      t_from=window[0], t_to=window[1], f_range=(band[0] * fp, band[1] * fp),
+                      g=scene.fluid.g).run().results
+
+
+def largest_offset(res) -> float:
+    """The absorbing paddle's largest |offset| from its table [m] (results.h5
+    /paddle/absorb_offset; NaN without absorption)."""
+    offset = np.asarray(res["paddle/absorb_offset"], float)
+    return float(np.nanmax(np.abs(offset))) if np.isfinite(offset).any() else math.nan
 
 
 def front_position(run_dir: Path, scene: Scene) -> tuple[np.ndarray, np.ndarray]:

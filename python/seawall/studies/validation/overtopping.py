@@ -23,11 +23,9 @@ from seawall.io.results import read_results
 from seawall.model import eurotop
 from seawall.reduce.overtopping import Overtopping
 from seawall.reduce.reduction import reduce_run
-from seawall.reduce.reflection import Reflection
 from seawall.scene import Scene, derived, geometry
-from seawall.scene.paddle import settings
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import case_scene, run, save_figure
+from seawall.studies.validation.common import case_scene, gauge_split, run, save_figure
 from seawall.studies.validation.sea_state import F_BAND, windows
 
 FLUMES = (("non-impulsive", "overtopping_nonimpulsive", False),
@@ -59,10 +57,7 @@ def flume_metrics(scene: Scene, res, label: str, foreshore: bool):
     """(metrics, note, what the figure plots) of one flume's reduced results."""
     d, w = derived(scene), windows(scene)
     t0, t1 = w["toe"]
-    fp = 1.0 / settings(scene.paddle, scene.time.t_end)["Tp"]
-    r = Reflection(res["gauges/time"], res["gauges/eta"], res["gauges/x"], depth=w["h_toe"],
-                   t_from=t0, t_to=t1, f_range=(F_BAND[0] * fp, F_BAND[1] * fp),
-                   g=scene.fluid.g).run().results
+    r = gauge_split(scene, res, (t0, t1), w["h_toe"], F_BAND)
     h_s, Rc = scene.geometry.ds, d["y_crest"] - d["y_swl"]
     q = eurotop.q_vertical_wall(r.Hm0_incident, Rc, h_s, r.Tm10_incident, foreshore=foreshore,
                                 g=scene.fluid.g)

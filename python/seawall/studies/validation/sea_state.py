@@ -25,11 +25,11 @@ import numpy as np
 from seawall.io.results import read_results
 from seawall.model import spectra, waves
 from seawall.reduce.reduction import reduce_run
-from seawall.reduce.reflection import Reflection
 from seawall.scene import Scene, geometry
 from seawall.scene.paddle import scene_series, settings
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import case_scene, run, save_figure
+from seawall.studies.validation.common import (case_scene, gauge_split, largest_offset, run,
+                                               save_figure)
 
 F_BAND = (0.5, 3.0)
 """The analysed band in units of the peak frequency: the band the components fill."""
@@ -121,9 +121,7 @@ def toe_metrics(scene: Scene, res, figure: Path) -> list[Metric]:
     s = settings(scene.paddle, scene.time.t_end)
     fp = 1.0 / s["Tp"]
     (t0, t1), (p0, p1) = w["toe"], w["paddle"]
-    r = Reflection(res["gauges/time"], res["gauges/eta"], res["gauges/x"], depth=w["h_toe"],
-                   t_from=t0, t_to=t1, f_range=(F_BAND[0] * fp, F_BAND[1] * fp),
-                   g=scene.fluid.g).run().results
+    r = gauge_split(scene, res, (t0, t1), w["h_toe"], F_BAND)
     series = scene_series(scene)
     f_t, s_t = periodogram(series.t, series.eta, p0, p1)
     band = (f_t >= F_BAND[0] * fp) & (f_t <= F_BAND[1] * fp)
@@ -132,7 +130,6 @@ def toe_metrics(scene: Scene, res, figure: Path) -> list[Metric]:
     tp_target = fit_tp(f_t[band], s_t[band], s["gamma"], s["Tp"])
     tp = fit_tp(r.f, r.S_incident, s["gamma"], s["Tp"])
     e_h, e_t = r.Hm0_incident / hm0_target - 1.0, tp / tp_target - 1.0
-    offset = np.asarray(res["paddle/x_measured"]) - np.asarray(res["paddle/x_commanded"])
     out = [
         Metric(f"Hm0 incident at the toe / target - 1, t = [{t0:.1f}, {t1:.1f}] s", 100 * e_h,
                "%", f"within {100 * TARGET:g} %", abs(e_h) <= TARGET),
@@ -149,7 +146,7 @@ def toe_metrics(scene: Scene, res, figure: Path) -> list[Metric]:
         Metric("Tm-1,0 incident", r.Tm10_incident, "s"),
         Metric("Kr at the toe (the seawall's reflection)", r.Kr, "-"),
         Metric("largest offset of the paddle from its table (absorption)",
-               float(np.nanmax(np.abs(offset))) if offset.size else math.nan, "m"),
+               largest_offset(res), "m"),
     ]
     _figure(scene, r, (f_t[band], s_t[band] * ks ** 2), figure)
     return out
