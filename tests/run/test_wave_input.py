@@ -368,6 +368,8 @@ BAD_VARS = [
     ("overtop_deleted", "-1", "must be a whole number >= 0"),
     ("paddle_absorb", "-1", "must be >= 0 m"), ("paddle_absorb", "0.5", "must be 0 unless"),
     ("paddle_drift", "-1", "must be >= 0 s"), ("paddle_drift", "5", "must be 0 without absorption"),
+    ("damp_len", "-1", "must be in [0, L = 20.0) m"), ("damp_len", "20", "[0, L = 20.0) m"),
+    ("damp_rate", "0", "must be in (0, 100] 1/s"),
     ("paddle_pmin", "10", "must be in (-B, 0] Pa"), ("paddle_pmin", "-1e9", "must be in (-B, 0] Pa"),
     ("overtop_deleted", "2.5", "must be a whole number >= 0"),
     ("balance", "2", "must be 0 (brick) or 1"),

@@ -79,9 +79,10 @@ def test_paper_lammps_vars(paper_scene):
         "omega tstart D p1 p2 r0 bspace tend dt probe_every probe_band snap_every "
         "restart_every thermo_every fill adami vmax pairsph gauge_every walldump gauge_sel "
         "guard_mach kernel diffusion delta integrator guard_energy overtop paddle_table "
-        "paddle_pmin paddle_absorb paddle_drift".split())
+        "paddle_pmin paddle_absorb paddle_drift damp_len damp_rate".split())
     assert v["paddle_pmin"] == "0.0"  # no suction unless walls.paddle_suction says
     assert v["paddle_absorb"] == "0.0"  # no absorption unless paddle.absorb says
+    assert v["damp_len"] == "0.0"  # no damping zone without [damping]
     # the stock scheme: LAMMPS' pair and fix sph, no diffusion
     assert (v["pairsph"], v["kernel"], v["integrator"], v["diffusion"]) == (
         "sph/taitwater", "lucy", "sph", "none")

@@ -8,8 +8,8 @@ import pytest
 from seawall.run.runtime import open_lammps
 
 
-def new_lammps():
-    return open_lammps(["-log", "none", "-screen", "none", "-nocite"])
+def new_lammps(args: list[str] | None = None):
+    return open_lammps(["-log", "none", "-screen", "none", "-nocite", *(args or [])])
 
 
 def box_2d(lmp, xlo: float, xhi: float, ylo: float, yhi: float, ntypes: int) -> None:

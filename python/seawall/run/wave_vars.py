@@ -10,6 +10,7 @@ from seawall.run.rundir import PADDLE_TABLE, WALL_DUMP_FILES
 from seawall.scene import Scene, derived, paddle_motion
 from seawall.scene.paddle import absorb_band, absorbs, scene_series, uses_table
 from seawall.scene.schemes import SCHEMES, pair_style
+from seawall.scene.sections import DAMPING_RATE
 
 LAMMPS_VAR_NAMES = (
     "dx", "hfac", "rho0", "c0", "visc", "g", "xleft", "x0", "L", "xtoe", "slope", "ds",
@@ -17,7 +18,7 @@ LAMMPS_VAR_NAMES = (
     "r0", "bspace", "tend", "dt", "probe_every", "probe_band", "snap_every", "restart_every",
     "thermo_every", "fill", "adami", "vmax", "pairsph", "gauge_every", "walldump", "gauge_sel",
     "guard_mach", "kernel", "diffusion", "delta", "integrator", "guard_energy", "overtop",
-    "paddle_table", "paddle_pmin", "paddle_absorb", "paddle_drift",
+    "paddle_table", "paddle_pmin", "paddle_absorb", "paddle_drift", "damp_len", "damp_rate",
 )
 """The ``-var`` names inputs/wave.in reads, in order."""
 
@@ -41,7 +42,8 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
     name in the run directory (the runner writes it), A its largest |displacement| (for
     wave.in's tank checks) and lambda, omega "0.0"; otherwise ``paddle_table`` is "none".
     ``paddle_absorb`` is absorb's band width [m], "0.0" without absorption, ``paddle_drift``
-    its drift time constant [s], "0.0" for none.
+    its drift time constant [s], "0.0" for none; ``damp_len`` the damping zone's length [m],
+    "0.0" without one.
     Units SI, as in the scene.
     """
     d = derived(scene)
@@ -82,6 +84,8 @@ def lammps_vars(scene: Scene) -> dict[str, str]:
         "paddle_pmin": scene.walls.paddle_suction,
         "paddle_absorb": absorb_band(scene) if absorbs(p) else 0.0,
         "paddle_drift": p.absorb_drift if absorbs(p) and p.absorb_drift else 0.0,
+        "damp_len": scene.damping.length if scene.damping else 0.0,
+        "damp_rate": scene.damping.rate if scene.damping else DAMPING_RATE,
     }
     assert tuple(out) == LAMMPS_VAR_NAMES
     return {k: v if isinstance(v, str) else _lmp(v) for k, v in out.items()}

@@ -26,11 +26,12 @@ inputs/wave.in (the list at its top, a check in inputs/wave/checks.in).
 from seawall.scene.config import Scene, load_scene, scene_from_dict, with_overrides
 from seawall.scene.derive import derived, paddle_motion
 from seawall.scene.problems import Problem, SceneError
-from seawall.scene.sections import (MACH_MAX, TAIT_GAMMA, Fluid, Geometry, Guard, Output,
-                                    PaddleLaw, Resolution, Run, Time, Walls)
+from seawall.scene.sections import (MACH_MAX, TAIT_GAMMA, Damping, Fluid, Geometry, Guard,
+                                    Output, PaddleLaw, Resolution, Run, Time, Walls)
 
 __all__ = [
-    "Geometry", "Fluid", "Resolution", "PaddleLaw", "Walls", "Time", "Output", "Guard", "Run",
+    "Geometry", "Fluid", "Resolution", "PaddleLaw", "Walls", "Damping", "Time", "Output",
+    "Guard", "Run",
     "Scene", "Problem", "SceneError", "load_scene", "scene_from_dict", "with_overrides", "derived",
     "paddle_motion", "MACH_MAX", "TAIT_GAMMA",
 ]

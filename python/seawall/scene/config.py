@@ -17,8 +17,8 @@ from typing import Any
 
 from seawall.scene.problems import Problem, SceneError
 from seawall.scene.schemes import SCHEMED, SCHEMES
-from seawall.scene.sections import (SECTIONS, Fluid, Geometry, Guard, Output, PaddleLaw,
-                                    Resolution, Run, SchemeChoice, Time, Walls)
+from seawall.scene.sections import (SECTIONS, Damping, Fluid, Geometry, Guard, Output,
+                                    PaddleLaw, Resolution, Run, SchemeChoice, Time, Walls)
 from seawall.scene.tables import apply_changes, read_tables, read_toml
 from seawall.scene.validate import validate
 
@@ -47,6 +47,7 @@ class Scene:
     output: Output
     paddle: PaddleLaw | None = None
     walls: Walls = field(default_factory=Walls)
+    damping: Damping | None = None
     guard: Guard = field(default_factory=Guard)
     scheme: SchemeChoice = field(default_factory=SchemeChoice)
     run: Run = field(default_factory=Run)

@@ -8,6 +8,7 @@ A scene file (``inputs/scenes/*.toml``) is a few top keys and these tables::
     [resolution] particle spacing, smoothing length, kernel          (Resolution)
     [paddle]    the wavemaker: eq. (6), regular, JONSWAP or a record -- optional (PaddleLaw)
     [walls]     eq. (5) repulsive boundary force -- optional, all defaults (Walls)
+    [damping]   a passive damping zone before the far wall -- optional (Damping)
     [time]      end time, CFL number                                 (Time)
     [output]    wall probes, snapshots, restarts, thermo, gauges     (Output)
     [guard]     the run guard's speed bound -- optional              (Guard)
@@ -269,6 +270,30 @@ class Walls(_Section):
                                 "0: no suction", 0.0)
 
 
+DAMPING_RATE = 10.0
+"""1/s: the damping zone's default rate at the far wall (DualSPHysics' default redumax)."""
+
+
+@dataclass(**_SECTION)
+class Damping(_Section):
+    """A passive damping zone in front of the far wall ([damping], optional): the fluid's
+    velocity is relaxed to rest there, so that waves run out instead of reflecting (a scene
+    whose far end stands for open water: a calibration flume without the seawall, a check
+    of the incident waves).
+
+    length  the zone's length [m]: it covers x_wall - length <= x <= x_wall, the whole depth.
+            Required in the table; a scene without [damping] has no zone.  One wavelength of the longest wave that matters or more
+            (docs/model.md "The damping zone").
+    rate    the damping rate at the far wall [1/s]: the fluid in the zone feels the force
+            -m rate s^2 v, s = (x - x_wall + length) / length rising from 0 at the zone's
+            start to 1 at the wall (DualSPHysics' damping zone, redumax, written as a force
+            so that every integrator takes it).  Default DAMPING_RATE.
+    """
+
+    length: float = num("m", "damping zone length in front of the far wall")
+    rate: float = num("1/s", "damping rate at the far wall", DAMPING_RATE)
+
+
 @dataclass(**_SECTION)
 class Time(_Section):
     """Run length and step.
@@ -372,12 +397,13 @@ class Run(_Section):
     ranks: int = num("-", "MPI ranks", 2, "int")
 
 
-# Section table name -> class, in TOML order.  "paddle" is the only optional-to-None section.
+# Section table name -> class, in TOML order.
 SECTIONS: dict[str, type] = {
     "geometry": Geometry, "fluid": Fluid, "resolution": Resolution, "paddle": PaddleLaw,
-    "walls": Walls, "time": Time, "output": Output, "guard": Guard, "scheme": SchemeChoice,
+    "walls": Walls, "damping": Damping, "time": Time, "output": Output, "guard": Guard, "scheme": SchemeChoice,
     "run": Run,
 }
+OPTIONAL_SECTIONS = ("paddle", "damping")  # absent from a file: None (no paddle, no zone)
 DEFAULTED_SECTIONS = {"walls": Walls, "guard": Guard, "scheme": SchemeChoice,
                       "run": Run}  # may be absent from a file
 

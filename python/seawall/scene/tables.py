@@ -15,7 +15,8 @@ from pathlib import Path
 from typing import Any
 
 from seawall.scene.problems import Problem, SceneError
-from seawall.scene.sections import DEFAULTED_SECTIONS, FIELD_OWNER, SECTIONS, TOP_KEYS, dotted_names
+from seawall.scene.sections import (DEFAULTED_SECTIONS, FIELD_OWNER, OPTIONAL_SECTIONS, SECTIONS,
+                                    TOP_KEYS, dotted_names)
 
 __all__ = ["read_toml", "read_tables", "resolve_key", "apply_changes"]
 
@@ -43,8 +44,8 @@ def read_tables(d: Mapping[str, Any]) -> tuple[dict[str, Any], list[Problem]]:
     """The keyword arguments of Scene(...) from a scene mapping, and the problems that only
     the mapping shows (unknown keys, a section that is not a table).
 
-    Missing optional tables are left out (Scene's defaults, or no paddle); keys set to None
-    count as absent; a missing required value is passed as None, so that the validator
+    Missing optional tables are left out (Scene's defaults, or no paddle, no damping zone);
+    keys set to None count as absent; a missing required value is passed as None, so that the validator
     reports it with the rest.
     """
     problems: list[Problem] = []
@@ -57,7 +58,7 @@ def read_tables(d: Mapping[str, Any]) -> tuple[dict[str, Any], list[Problem]]:
     for sec, cls in SECTIONS.items():
         table = d.get(sec)
         if table is None:
-            if sec == "paddle" or sec in DEFAULTED_SECTIONS:
+            if sec in OPTIONAL_SECTIONS or sec in DEFAULTED_SECTIONS:
                 continue
             table = {}  # every required field is then reported missing
         if not isinstance(table, Mapping):

@@ -31,7 +31,7 @@ from seawall.scene.checks import y_bed_wall as _y_bed_wall
 from seawall.scene.checks import y_swl as _y_swl
 from seawall.scene.problems import Problem
 from seawall.scene.schemes import SCHEMES
-from seawall.scene.sections import MACH_MAX, SECTIONS, TAIT_GAMMA, TOP_KEYS
+from seawall.scene.sections import MACH_MAX, OPTIONAL_SECTIONS, SECTIONS, TAIT_GAMMA, TOP_KEYS
 
 __all__ = ["validate"]
 
@@ -41,10 +41,10 @@ def validate(s) -> list[Problem]:
     order; empty if it is valid."""
     c = _Checks()
     _types(c, s)
-    for section_rules in (_geometry, _fluid, _resolution, paddle_rules.section, _walls, _time,
-                          _output, _run, _guard, _scheme):
+    for section_rules in (_geometry, _fluid, _resolution, paddle_rules.section, _walls,
+                          _damping, _time, _output, _run, _guard, _scheme):
         section_rules(c)
-    for cross_rules in (paddle_rules.series, _tank, _probes, _levels, _spacing, _rates,
+    for cross_rules in (paddle_rules.series, _tank, _probes, _zone, _levels, _spacing, _rates,
                         paddle_rules.absorption):
         cross_rules(c)
     return c.problems
@@ -94,7 +94,7 @@ def _types(c: _Checks, s) -> None:
         c.add("name", s.name, "must not be empty")
     for sec, cls in SECTIONS.items():
         obj = getattr(s, sec)
-        if obj is None and sec == "paddle":
+        if obj is None and sec in OPTIONAL_SECTIONS:
             continue
         if not isinstance(obj, cls):
             c.add(sec, obj, f"must be a {cls.__name__}")
@@ -163,6 +163,17 @@ def _walls(c: _Checks) -> None:
     c.positive("walls.p2")
     c.check("walls.spacing_over_dx", lambda: 0.0 < v("walls.spacing_over_dx") <= 1.0,
             "must be in (0, 1] (boundary particles no sparser than the fluid, or fluid leaks)")
+
+
+DAMPING_RATE_MAX = 100.0
+"""1/s: the largest damping rate; rate dt stays below 0.1 at the steps of our scenes
+(dt <= 1e-3 s), so the explicit damping force neither overshoots nor reverses a velocity."""
+
+
+def _damping(c: _Checks) -> None:
+    c.positive("damping.length")
+    c.check("damping.rate", lambda: 0.0 < c.val["damping.rate"] <= DAMPING_RATE_MAX,
+            f"must be in (0, {DAMPING_RATE_MAX:g}] 1/s")
 
 
 def _time(c: _Checks) -> None:
@@ -293,6 +304,25 @@ def _probes(c: _Checks) -> None:
             f"must increase and lie between the paddle's excursion x0 + A = "
             f"{_fmt(lambda: v('geometry.x0') + A())} m and the wall x0 + L = "
             f"{_fmt(lambda: _x_wall(v))} m", "geometry.x0", "geometry.L", *A_dep)
+
+
+def _zone(c: _Checks) -> None:
+    """The damping zone: resolved by the particles, beyond the paddle and the gauges."""
+    v = c.val.get
+    A, A_dep = (lambda: _amplitude(c)), _amplitude_deps(c)
+    start = lambda: _x_wall(v) - v("damping.length")  # noqa: E731
+    c.check("damping.length", lambda: v("damping.length") >= 4.0 * v("resolution.dx"),
+            f"must be >= 4 resolution.dx = {_fmt(lambda: 4.0 * v('resolution.dx'))} m (a "
+            "zone a few particles long reflects like a wall)", "resolution.dx")
+    c.check("damping.length", lambda: start() > v("geometry.x0") + A(),
+            f"must be < x0 + L - (x0 + {_a_name(c)}) = "
+            f"{_fmt(lambda: _x_wall(v) - v('geometry.x0') - A())} m (the zone must start "
+            "beyond the paddle's excursion)", "geometry.x0", "geometry.L", *A_dep)
+    c.check("output.gauges",
+            lambda: not v("output.gauges") or max(v("output.gauges")) < start(),
+            f"must lie before the damping zone, which starts at x0 + L - damping.length = "
+            f"{_fmt(start)} m (its waves are damped there)", "damping.length", "geometry.x0",
+            "geometry.L")
 
 
 def _levels(c: _Checks) -> None:
