@@ -332,7 +332,7 @@ def _add_validate(sub):
                      help="run every case with this numerical scheme (default: each scene's)")
     val.add_argument("--case", action="append",
                      choices=("hydrostatic", "front", "p1", "flume", "goda_wall", "absorption",
-                              "sea_state", "overtopping"),
+                              "sea_state", "calibration", "overtopping"),
                      help="run only this case (repeatable)")
     val.add_argument("--np", type=int, default=None,
                      help="MPI ranks for every case (default: each scene's run.ranks)")

@@ -32,7 +32,9 @@ def test_shoaling_is_one_at_one_depth_and_grows_into_shallower_water(scene):
     assert shoaling(scene, 4.0, 3.0) > 1.0
 
 
-def test_toe_metrics_find_the_shoaled_target_in_a_linear_record(scene, tmp_path):
+def linear_record(scene, reflection: float) -> dict:
+    """results.h5's gauge data of the scene's paddle components, shoaled by linear theory,
+    travelling to the gauges with their group velocity, reflected there by `reflection`."""
     g, w = scene.geometry, windows(scene)
     s = settings(scene.paddle, scene.time.t_end)
     f, a = spectra.components(s["Hs"], s["Tp"], s["gamma"], s["n_components"])
@@ -51,11 +53,18 @@ def test_toe_metrics_find_the_shoaled_target_in_a_linear_record(scene, tmp_path)
         om = 2 * np.pi * fi
         # the wave leaving the paddle at phase pi reaches x with k (x - x0) of phase
         eta += ks * ai * env * (np.cos(om * t[:, None] - k * (x - g.x0) + pi)
-                                + 0.4 * np.cos(om * t[:, None] + k * (x - g.x0) + pi + 1.0))
-    res = {"gauges/time": t, "gauges/eta": eta, "gauges/x": x,
-           "paddle/absorb_offset": np.zeros(2)}
-    metrics = toe_metrics(scene, res, tmp_path / "fig.png")
-    metric = lambda start: next(m for m in metrics if m.name.startswith(start))  # noqa: E731
+                                + reflection * np.cos(om * t[:, None] + k * (x - g.x0) + pi + 1.0))
+    return {"gauges/time": t, "gauges/eta": eta, "gauges/x": x,
+            "paddle/absorb_offset": np.zeros(2)}
+
+
+def by_start(metrics):
+    return lambda start: next(m for m in metrics if m.name.startswith(start))
+
+
+def test_toe_metrics_find_the_shoaled_target_in_a_linear_record(scene, tmp_path):
+    metrics = toe_metrics(scene, linear_record(scene, 0.4), tmp_path / "fig.png")
+    metric = by_start(metrics)
     hm0 = metric("Hm0 incident at the toe / target")
     assert abs(hm0.value) < 2.0 and hm0.passed  # %: the window's leakage, not the physics
     tp = metric("peak period (JONSWAP fit)")
@@ -64,4 +73,24 @@ def test_toe_metrics_find_the_shoaled_target_in_a_linear_record(scene, tmp_path)
     kr = metric("Kr at the toe")
     # leakage between the bins of a 35 s window mixes the two directions a little
     assert kr.value == pytest.approx(0.4, abs=0.05)
+    assert kr.target == "" and kr.passed is None  # the seawall's Kr is a result, no target
     assert (tmp_path / "fig.png").is_file()
+
+
+def test_the_calibration_flume_is_read_without_shoaling_and_scores_its_zone(tmp_path):
+    """jonswap_calibration as the case runs it (300 s): flat, so the target is the
+    realisation itself; a small and a large reflection put the damping zone's Kr on either
+    side of its target."""
+    scene = load_scene(SCENES / "jonswap_calibration.toml").replace(
+        {"time.t_end": 300.0, "paddle.duration": 300.0, "output.gauge_rate": 10.0})
+    assert windows(scene)["h_toe"] == windows(scene)["h_paddle"] == 4.0
+    for reflection, passed in ((0.03, True), (0.3, False)):
+        metric = by_start(toe_metrics(scene, linear_record(scene, reflection),
+                                      tmp_path / "fig.png", where="at the gauges (no seawall)",
+                                      reflector="the damping zone", kr_target=0.1))
+        hm0 = metric("Hm0 incident at the gauges (no seawall) / target")
+        assert abs(hm0.value) < 2.0 and hm0.passed
+        assert "shoaling 1.0000 (4 m -> 4 m)" in metric("target: ").name
+        kr = metric("Kr at the gauges (no seawall) (the damping zone)")
+        assert kr.value == pytest.approx(reflection, abs=0.05)
+        assert kr.target == "< 0.1" and kr.passed is passed

@@ -9,6 +9,7 @@ Cases (each a scene file that models only what it needs):
   goda          our Goda (2000) implementation against published check values
   absorption    the absorbing paddle's reflection coefficient for a wave group coming back
   sea_state     JONSWAP on the paper's seawall: Hm0 and Tp of the incident waves at the toe
+  calibration   the same sea state without the seawall (flat flume, damping zone at the end)
   overtopping   mean overtopping of a vertical wall vs EurOtop, non-impulsive and impulsive
 
 Every wall-pressure metric is reported for several estimators: the paper's eq. (8) with
@@ -37,14 +38,14 @@ from seawall.studies.validation.flume import flume
 from seawall.studies.validation.goda import goda_reference, goda_wall
 from seawall.studies.validation.hydrostatic import hydrostatic
 from seawall.studies.validation.overtopping import overtopping
-from seawall.studies.validation.sea_state import sea_state
+from seawall.studies.validation.sea_state import calibration, sea_state
 
 __all__ = ["CASES", "EARLIER_NOTE", "SIZES", "CaseReport", "Metric", "case_scene", "scene_file",
            "validate", "write_report"]
 
 CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1,
          "flume": flume, "goda_wall": goda_wall, "absorption": absorption,
-         "sea_state": sea_state, "overtopping": overtopping}
+         "sea_state": sea_state, "calibration": calibration, "overtopping": overtopping}
 
 
 def write_report(reports: list[CaseReport], path: Path, size: str,

@@ -24,11 +24,13 @@ from seawall.scene.paddle import settings
 SIZES = {
     "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8),
            "flume": (1.0 / 30.0, 15.0), "goda_wall": (0.2, 22.0), "absorption": (0.04, 28.0),
-           "sea_state": (0.2, 300.0), "overtopping_non-impulsive": (0.05, 90.0),
+           "sea_state": (0.2, 300.0), "calibration": (0.2, 300.0),
+           "overtopping_non-impulsive": (0.05, 90.0),
            "overtopping_impulsive": (0.05, 100.0)},
     "full": {"hydrostatic": (0.01, 40.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
              "flume": (0.025, 15.0), "goda_wall": (0.1, 22.0), "absorption": (0.02, 28.0),
-             "sea_state": (0.1, 300.0), "overtopping_non-impulsive": (0.025, 90.0),
+             "sea_state": (0.1, 300.0), "calibration": (0.1, 300.0),
+             "overtopping_non-impulsive": (0.025, 90.0),
              "overtopping_impulsive": (0.025, 100.0)},
 }
 # averaging window of the hydrostatic case: the last AVERAGE_LAST s

@@ -1,4 +1,5 @@
-"""Validation case `sea_state`: the JONSWAP sea state at the seawall's toe against its target.
+"""Validation cases `sea_state`: the JONSWAP sea state at the seawall's toe against its target,
+and `calibration`: the same sea state in a flume without the seawall.
 
 seawall_jonswap.toml sends an irregular sea state (Hs, Tp at the paddle) up the paper's 1:20
 foreshore to the seawall, the paddle absorbing what the wall reflects.  Three gauges before
@@ -116,7 +117,40 @@ def sea_state(size: str, out_dir: Path, scheme: str | None = None,
     return rep
 
 
-def toe_metrics(scene: Scene, res, figure: Path) -> list[Metric]:
+def calibration(size: str, out_dir: Path, scheme: str | None = None,
+                ranks: int | None = None) -> CaseReport:
+    """The sea state of `sea_state` in its calibration flume (jonswap_calibration.toml: flat
+    at the paddle's depth, no seawall, a damping zone at the far end), analysed the same way:
+    what the paddle and the flume make of the target before the slope and the wall."""
+    scene = case_scene("calibration", "jonswap_calibration", size, scheme=scheme, ranks=ranks)
+    scene = scene.replace({"paddle.duration": scene.time.t_end})
+    run_dir, wall = run(scene, out_dir / "calibration")
+    res = read_results(reduce_run(run_dir))
+    rep = CaseReport("calibration", "JONSWAP sea state without the seawall: Hm0 and peak "
+                     "period of the waves at the gauges vs the target, the damping zone's "
+                     "reflection", "jonswap_calibration.toml", scene.resolution.dx,
+                     geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
+    rep.metrics += toe_metrics(scene, res, out_dir / "calibration.png",
+                               where="at the gauges (no seawall)",
+                               reflector="the damping zone's reflection", kr_target=KR_ZONE)
+    rep.figures.append(out_dir / "calibration.png")
+    s = settings(scene.paddle, scene.time.t_end)
+    rep.notes.append(f"Hs = {s['Hs']:g} m, Tp = {s['Tp']:g} s, seed {s['seed']}, "
+                     f"{s['duration']:g} s; flat {scene.geometry.ds:g} m; gauges at x = "
+                     f"{list(scene.output.gauges)} m; damping zone {scene.damping.length:g} m "
+                     f"at {scene.damping.rate:g} 1/s; scheme {scene.scheme.name}")
+    return rep
+
+
+KR_ZONE = 0.1
+"""The damping zone's reflection coefficient below this (as the absorbing paddle's)."""
+
+
+def toe_metrics(scene: Scene, res, figure: Path, where: str = "at the toe",
+                reflector: str = "the seawall's reflection",
+                kr_target: float | None = None) -> list[Metric]:
+    """The incident sea state at the gauges against the target; `where` and `reflector` name
+    the place and what the split's Kr measures in the metric names; kr_target: Kr below it."""
     w = windows(scene)
     s = settings(scene.paddle, scene.time.t_end)
     fp = 1.0 / s["Tp"]
@@ -131,28 +165,30 @@ def toe_metrics(scene: Scene, res, figure: Path) -> list[Metric]:
     tp = fit_tp(r.f, r.S_incident, s["gamma"], s["Tp"])
     e_h, e_t = r.Hm0_incident / hm0_target - 1.0, tp / tp_target - 1.0
     out = [
-        Metric(f"Hm0 incident at the toe / target - 1, t = [{t0:.1f}, {t1:.1f}] s", 100 * e_h,
+        Metric(f"Hm0 incident {where} / target - 1, t = [{t0:.1f}, {t1:.1f}] s", 100 * e_h,
                "%", f"within {100 * TARGET:g} %", abs(e_h) <= TARGET),
-        Metric("Hm0 incident at the toe", r.Hm0_incident, "m"),
+        Metric(f"Hm0 incident {where}", r.Hm0_incident, "m"),
         Metric(f"target: the paddle's realisation over [{p0:.1f}, {p1:.1f}] s x linear "
                f"shoaling {ks:.4f} ({w['h_paddle']:g} m -> {w['h_toe']:.3g} m)", hm0_target,
                "m", f"(nominal Hs {s['Hs']:g} m)"),
-        Metric("peak period (JONSWAP fit) incident at the toe / target's - 1", 100 * e_t, "%",
+        Metric(f"peak period (JONSWAP fit) incident {where} / target's - 1", 100 * e_t, "%",
                f"within {100 * TARGET:g} %", abs(e_t) <= TARGET),
         Metric("peak period incident (JONSWAP fit)", tp, "s", f"(target's {tp_target:.3g} s, "
                f"nominal {s['Tp']:g} s)"),
         Metric("peak period incident, FFT bin", r.Tp, "s",
                f"(bins {1 / (t1 - t0):.3g} Hz apart)"),
         Metric("Tm-1,0 incident", r.Tm10_incident, "s"),
-        Metric("Kr at the toe (the seawall's reflection)", r.Kr, "-"),
+        Metric(f"Kr {where} ({reflector})", r.Kr, "-",
+               f"< {kr_target:g}" if kr_target is not None else "",
+               r.Kr < kr_target if kr_target is not None else None),
         Metric("largest offset of the paddle from its table (absorption)",
                largest_offset(res), "m"),
     ]
-    _figure(scene, r, (f_t[band], s_t[band] * ks ** 2), figure)
+    _figure(scene, r, (f_t[band], s_t[band] * ks ** 2), figure, where)
     return out
 
 
-def _figure(scene: Scene, r, target, path: Path) -> Path:
+def _figure(scene: Scene, r, target, path: Path, where: str) -> Path:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -162,6 +198,6 @@ def _figure(scene: Scene, r, target, path: Path) -> Path:
     ax.set_xlabel("f [Hz]")
     ax.set_ylabel("S [m^2/Hz]")
     ax.legend(fontsize=7)
-    ax.set_title(f"seawall_jonswap at the toe, dx = {scene.resolution.dx:g} m, scheme "
+    ax.set_title(f"{scene.name} {where}, dx = {scene.resolution.dx:g} m, scheme "
                  f"{scene.scheme.name}", fontsize=8)
     return save_figure(fig, path)
