@@ -22,7 +22,7 @@ def test_outputs_are_written(ci):
 
 
 def test_flume_gauges_see_the_paddle_waves(ci):
-    """At the ci size (h/dx = 15, H/dx = 2.3) the waves lose about half their height per
+    """At the ci size (h/dx = 12.5, H/dx = 1.9) the waves lose over half their height per
     wavelength to numerical dissipation (results/validation/ci/report.md; the 5 %
     target is for the full size): stated bound, every gauge sees whole waves, heights fall
     with distance, and the first gauge keeps more than 30 % of the target height."""

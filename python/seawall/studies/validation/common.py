@@ -23,7 +23,7 @@ from seawall.scene.paddle import settings
 # (dx [m], t_end [s]) per case and size; "full" gives the documented numbers
 SIZES = {
     "ci": {"hydrostatic": (0.02, 3.0), "front": (0.015, 0.6), "p1": (0.02, 1.8),
-           "flume": (1.0 / 30.0, 15.0), "goda_wall": (0.2, 22.0), "absorption": (0.04, 28.0),
+           "flume": (0.04, 15.0), "goda_wall": (0.2, 22.0), "absorption": (0.04, 28.0),
            "sea_state": (0.2, 300.0), "calibration": (0.2, 300.0),
            "overtopping_non-impulsive": (0.05, 90.0),
            "overtopping_impulsive": (0.05, 100.0)},
