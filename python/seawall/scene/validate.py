@@ -315,7 +315,7 @@ def _zone(c: _Checks) -> None:
             f"must be >= 4 resolution.dx = {_fmt(lambda: 4.0 * v('resolution.dx'))} m (a "
             "zone a few particles long reflects like a wall)", "resolution.dx")
     c.check("damping.length", lambda: start() > v("geometry.x0") + A(),
-            f"must be < x0 + L - (x0 + {_a_name(c)}) = "
+            f"must be < geometry.L - {_a_name(c)} = "
             f"{_fmt(lambda: _x_wall(v) - v('geometry.x0') - A())} m (the zone must start "
             "beyond the paddle's excursion)", "geometry.x0", "geometry.L", *A_dep)
     c.check("output.gauges",
