@@ -15,7 +15,7 @@ from seawall.run.pipeline import run_scene
 from seawall.run.rundir import PADDLE_TABLE, RunDir
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import load_scene
-from seawall.scene.paddle import scene_series
+from seawall.scene.paddle import absorber_target, scene_series
 from testkit import SCENES
 
 T_END = 1.0  # s: the ramp (0.5 s here) and half a second of the sea state
@@ -104,7 +104,7 @@ def test_absorption_reaches_fix_wave_paddle_and_paddle_dat(absorbing_run):
     assert [arg[3] for arg in args] == ["drift"]
     assert [[float(a) for a in arg[:3] + arg[4:]] for arg in args] == [[h, scene.fluid.g, 0.4, 0.5]]
     rows = np.loadtxt(rd / PADDLE_TABLE, comments="#")
-    np.testing.assert_array_equal(rows[:, 2], scene_series(scene).eta)
+    np.testing.assert_array_equal(rows[:, 2], absorber_target(scene))
     pad = read_paddle(rd.paddle_dat)
     t, x = rows[:, 0], rows[:, 1]
     # the paddle = the table + the integral of the absorption velocity, u_c = -sqrt(g/h)

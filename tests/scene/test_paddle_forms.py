@@ -8,6 +8,7 @@ import pytest
 
 from seawall.model import paddle_series as ps
 from seawall.model import waves
+from seawall.model.absorber import band_reading
 from seawall.run.pipeline import paddle_record
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import SceneError, load_scene
@@ -203,7 +204,11 @@ def test_absorption_adds_the_target_elevation_and_the_band(jonswap, tmp_path):
     write_paddle_table(s, RunDir(tmp_path))
     rows = np.loadtxt(tmp_path / "paddle.table", comments="#")
     series = scene_series(s)
-    np.testing.assert_array_equal(rows[:, 2], series.eta)  # repr: the exact floats
+    # the target as the absorber's bands read it (repr: the exact floats)
+    reading = band_reading(series.t, series.eta, w=0.5 * _depth(s), depth=_depth(s),
+                           g=s.fluid.g)
+    np.testing.assert_array_equal(rows[:, 2], reading)
+    assert 1.05 < reading.std() / series.eta.std() < 1.2  # the high side: seawall.model.absorber
     np.testing.assert_array_equal(read_paddle_table(tmp_path / "paddle.table")[1], series.x)
     write_paddle_table(jonswap, RunDir(tmp_path))  # without absorption: two columns
     assert np.loadtxt(tmp_path / "paddle.table", comments="#").shape[1] == 2

@@ -24,8 +24,8 @@ from seawall.run.rundir import PADDLE_TABLE, RUN_FORMAT, WAVE_PARTS, RunDir
 from seawall.run.runtime import repo_root
 from seawall.run.wave_vars import lammps_vars
 from seawall.scene import Scene, derived, geometry, paddle_motion
-from seawall.scene.paddle import (TABLE_FORMS, absorb_band, absorbs, paddle_form, scene_series,
-                                  settings, uses_table)
+from seawall.scene.paddle import (TABLE_FORMS, absorb_band, absorber_target, absorbs,
+                                  paddle_form, scene_series, settings, uses_table)
 
 
 def wave_input() -> Path:
@@ -81,7 +81,8 @@ def paddle_record(scene: Scene) -> dict | None:
 
 def write_paddle_table(scene: Scene, run_dir: RunDir) -> Path | None:
     """Write the paddle's table to run_dir/PADDLE_TABLE (None for a paddle without one); with
-    absorption its third column is the target elevation at the paddle."""
+    absorption its third column is the target elevation at the paddle as the absorber reads
+    it: the extrapolation of its two bands to the face (seawall.model.absorber)."""
     p = scene.paddle
     if not uses_table(p):
         return None
@@ -92,7 +93,7 @@ def write_paddle_table(scene: Scene, run_dir: RunDir) -> Path | None:
               + ", ".join(f"{k} = {v}" for k, v in s.items()
                           if k not in ("table", "table_rows", "stroke_min", "stroke_max")))
     write_table(run_dir.paddle_table, series.t, series.x, header,
-                eta=series.eta if absorbs(p) else None)
+                eta=absorber_target(scene) if absorbs(p) else None)
     return run_dir.paddle_table
 
 

@@ -5,7 +5,7 @@ lists each form's own fields, :func:`settings` resolves a table form's defaults 
 :func:`paddle_series` computes its motion (seawall.model.paddle_series) at the still-water
 depth at the paddle.  An eq6 or regular paddle with active absorption runs from a table of
 its law (:func:`law_series`: absorption needs the target elevation, the table's third
-column); :func:`uses_table` tells whether a scene's paddle has a table.  validate.py checks
+column, as the absorber reads it: :func:`absorber_target`); :func:`uses_table` tells whether a scene's paddle has a table.  validate.py checks
 the forms with these, run/ writes the table.
 """
 
@@ -20,6 +20,7 @@ import numpy as np
 
 from seawall.model import paddle_series as ps
 from seawall.model import waves
+from seawall.model.absorber import band_reading
 from seawall.model.paddle import paddle_position, paddle_velocity
 from seawall.model.physics import STANDARD_GRAVITY
 from seawall.scene import geometry
@@ -30,7 +31,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["FORMS", "FORM_FIELDS", "TABLE_FORMS", "paddle_form", "settings", "read_series_file",
            "paddle_series", "scene_series", "law", "law_series", "absorbs", "uses_table",
-           "absorb_band"]
+           "absorb_band", "absorber_target"]
 
 FORM_FIELDS: dict[str, tuple[str, ...]] = {
     "eq6": ("amplitude", "omega", "lam"),
@@ -173,6 +174,16 @@ def paddle_series(p: PaddleLaw, depth: float, g: float = STANDARD_GRAVITY,
         except OSError:
             stamp = -1.0
     return _series(p, float(depth), float(g), float(t_end), stamp)
+
+
+def absorber_target(scene: Scene) -> np.ndarray:
+    """The table's third column of an absorbing paddle [m]: the target elevation at the face
+    (scene_series' eta) as the absorber's two bands read it (seawall.model.absorber.
+    band_reading), so that the absorber answers only to what differs from the target."""
+    series = scene_series(scene)
+    depth = float(geometry.still_water_depth(scene, scene.geometry.x0))
+    return band_reading(series.t, series.eta, w=absorb_band(scene), depth=depth,
+                        g=scene.fluid.g)
 
 
 def scene_series(scene: Scene) -> ps.PaddleSeries:
