@@ -124,10 +124,12 @@ def cmd_vars(args) -> int:
 
 
 def cmd_validate(args) -> int:
+    from seawall.studies.harness import scene_changes
     from seawall.studies.validation import CASES, validate
 
     cases = tuple(args.case) if args.case else tuple(CASES)
-    report, reports = validate(args.size, args.out, cases, scheme=args.scheme, ranks=args.np)
+    report, reports = validate(args.size, args.out, cases, scheme=args.scheme, ranks=args.np,
+                               changes=scene_changes(args.set))
     for rep in reports:
         for m in rep.metrics:
             flag = "" if m.passed is None else ("  ok" if m.passed else "  MISSED")
@@ -336,6 +338,9 @@ def _add_validate(sub):
                      help="run only this case (repeatable)")
     val.add_argument("--np", type=int, default=None,
                      help="MPI ranks for every case (default: each scene's run.ranks)")
+    val.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                     help="change a field of every case's scene after the size's dx and "
+                     "t_end (repeatable; e.g. paddle.absorb=false; none: the default)")
     val.set_defaults(func=cmd_validate)
 
 

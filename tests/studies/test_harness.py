@@ -104,3 +104,12 @@ def test_scene_changes_reads_integers_numbers_and_words():
     scene = load_scene(SCENES / "flume_biesel.toml").replace(
         {k: got[k] for k in ("resolution.h_over_dx", "run.ranks")})
     assert scene.resolution.h_over_dx == 2.0 and scene.run.ranks == 1
+
+
+def test_scene_changes_reads_booleans_and_none():
+    got = H.scene_changes(["paddle.absorb=false", "paddle.absorb_drift=none",
+                           "damping.length=True"])
+    assert got == {"paddle.absorb": False, "paddle.absorb_drift": None, "damping.length": True}
+    scene = load_scene(SCENES / "seawall_jonswap.toml").replace(
+        {k: got[k] for k in ("paddle.absorb", "paddle.absorb_drift")})
+    assert scene.paddle.absorb is False and scene.paddle.absorb_drift is None

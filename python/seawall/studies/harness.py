@@ -185,12 +185,17 @@ def running_mean(t: np.ndarray, p: np.ndarray, width: float, *, full_windows: bo
         return np.where(count >= min_finite * n, total / count, np.nan)
 
 
-def scene_changes(items) -> dict[str, int | float | str]:
-    """``FIELD=VALUE`` strings (a study script's --set) -> Scene.replace changes; a value that
-    reads as an integer is an int (run.ranks=1), as another number a float."""
-    changes: dict[str, int | float | str] = {}
+def scene_changes(items) -> dict[str, int | float | str | bool | None]:
+    """``FIELD=VALUE`` strings (a study script's or `seawall validate`'s --set) ->
+    Scene.replace changes; a value that reads as an integer is an int (run.ranks=1), as
+    another number a float, true / false a bool, none None (the field's default)."""
+    words = {"true": True, "false": False, "none": None}
+    changes: dict[str, int | float | str | bool | None] = {}
     for item in items:
         field_name, _, value = item.partition("=")
+        if value.lower() in words:
+            changes[field_name] = words[value.lower()]
+            continue
         for kind in (int, float, str):
             try:
                 changes[field_name] = kind(value)

@@ -13,7 +13,7 @@ def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
     from seawall.studies.harness import CaseReport, Metric
 
     def fake(name, value):
-        def case(size, out_dir, scheme=None, ranks=None):
+        def case(size, out_dir, scheme=None, ranks=None, changes=None):
             fig = out_dir / f"{name}.png"
             fig.write_bytes(b"png")
             return CaseReport(name, f"{name} title", f"{name}.toml", 0.1, 10, 1.0,
@@ -33,3 +33,37 @@ def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
         val.EARLIER_NOTE) == 1
     _, reports = val.validate("full", tmp_path, ("b",))
     assert [r.name for r in reports] == ["b", "goda"]
+
+
+def test_set_reaches_every_case_and_keeps_reports_apart(tmp_path, monkeypatch):
+    """validate(changes=...) hands every case its changes; the report says how to get it
+    again, and a call with other changes does not keep the cases of this one."""
+    from seawall.studies import validation as val
+    from seawall.studies.harness import CaseReport
+
+    seen = []
+
+    def case(size, out_dir, scheme=None, ranks=None, changes=None):
+        seen.append(changes)
+        return CaseReport("a", "a title", "a.toml", 0.1, 10, 1.0)
+
+    monkeypatch.setattr(val, "CASES", {"a": case, "b": case})
+    changes = {"paddle.absorb": False, "paddle.absorb_drift": None}
+    report, _ = val.validate("ci", tmp_path, ("a",), changes=changes)
+    assert seen == [changes]
+    assert ("`seawall validate --size ci --set paddle.absorb=false --set "
+            "paddle.absorb_drift=none`") in report.read_text()
+    _, reports = val.validate("ci", tmp_path, ("b",))
+    assert [r.name for r in reports] == ["a", "goda"]  # b's run only: no a from the other set
+    assert val.EARLIER_NOTE not in reports[0].notes
+
+
+def test_case_scene_applies_the_changes_after_the_size():
+    from seawall.studies.validation.common import SIZES, case_scene
+
+    scene = case_scene("calibration", "jonswap_calibration", "ci",
+                       changes={"paddle.absorb": False, "paddle.absorb_drift": None,
+                                "damping.rate": 3.0})
+    assert scene.resolution.dx == SIZES["ci"]["calibration"][0]
+    assert scene.paddle.absorb is False and scene.paddle.absorb_drift is None
+    assert scene.damping.rate == 3.0

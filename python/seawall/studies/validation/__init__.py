@@ -27,7 +27,9 @@ from __future__ import annotations
 
 import json
 import time
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 from seawall.studies.harness import CaseReport, Metric
 from seawall.studies.report import Markdown, case_section
@@ -49,10 +51,12 @@ CASES = {"hydrostatic": hydrostatic, "front": dambreak_front, "p1": dambreak_p1,
 
 
 def write_report(reports: list[CaseReport], path: Path, size: str,
-                 scheme: str | None = None) -> Path:
+                 scheme: str | None = None, changes: Mapping[str, Any] | None = None) -> Path:
     """The validation report: a section a case (seawall.studies.report.case_section)."""
-    option = f" --scheme {scheme}" if scheme else ""
-    title = f"size `{size}`" + (f", scheme `{scheme}`" if scheme else "")
+    sets = _set_options(changes)
+    option = (f" --scheme {scheme}" if scheme else "") + "".join(f" --set {x}" for x in sets)
+    title = (f"size `{size}`" + (f", scheme `{scheme}`" if scheme else "")
+             + "".join(f", `{x}`" for x in sets))
     doc = Markdown(f"# Validation report ({title})", "",
                    f"Regenerate: `seawall validate --size {size}{option}`.", "")
     for rep in reports:
@@ -61,6 +65,13 @@ def write_report(reports: list[CaseReport], path: Path, size: str,
 
 
 EARLIER_NOTE = "(from an earlier `seawall validate` call into this directory)"
+
+
+def _set_options(changes: Mapping[str, Any] | None) -> list[str]:
+    """The changes as `--set` options would give them, FIELD=VALUE, sorted."""
+    word = {True: "true", False: "false", None: "none"}
+    return sorted(f"{k}={word[v] if v is None or isinstance(v, bool) else v}"
+                  for k, v in (changes or {}).items())
 
 
 def _summary(rep: CaseReport) -> dict:
@@ -84,15 +95,16 @@ def _from_summary(name: str, entry: dict, out_dir: Path) -> CaseReport | None:
 
 def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
              cases: tuple[str, ...] = tuple(CASES), *,
-             scheme: str | None = None,
-             ranks: int | None = None) -> tuple[Path, list[CaseReport]]:
-    """Run the cases at `size` with `scheme` on `ranks` MPI ranks (None: each scene's own),
-    write report.md + PNGs + summary.json into out_dir (the numbers do not depend on `ranks`
-    beyond round-off: tests/run/test_mpi_consistency.py).
+             scheme: str | None = None, ranks: int | None = None,
+             changes: Mapping[str, Any] | None = None) -> tuple[Path, list[CaseReport]]:
+    """Run the cases at `size` with `scheme` on `ranks` MPI ranks (None: each scene's own)
+    and `changes` to every case's scene (Scene.replace keys, `--set`; applied after the
+    size's dx and t_end), write report.md + PNGs + summary.json into out_dir (the numbers do
+    not depend on `ranks` beyond round-off: tests/run/test_mpi_consistency.py).
 
     Cases not run by this call but in out_dir's summary.json from an earlier call at the same
-    size and scheme stay in the report (marked as such): a full-size report can be built case
-    by case."""
+    size, scheme and changes stay in the report (marked as such): a full-size report can be
+    built case by case."""
     if size not in SIZES:
         raise ValueError(f"size = {size!r} must be one of {sorted(SIZES)}")
     unknown = [c for c in cases if c not in CASES]
@@ -104,13 +116,14 @@ def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
     summary_path = out_dir / "summary.json"
     if summary_path.is_file():
         old = json.loads(summary_path.read_text())
-        if old.get("_size") == size and old.get("_scheme") == scheme:
+        if (old.get("_size"), old.get("_scheme"), old.get("_set", [])) == (
+                size, scheme, _set_options(changes)):
             earlier = {k: v for k, v in old.items() if k in CASES}
     reports = {}
     for name in CASES:
         if name in cases:
             start = time.perf_counter()
-            rep = CASES[name](size, out_dir, scheme=scheme, ranks=ranks)
+            rep = CASES[name](size, out_dir, scheme=scheme, ranks=ranks, changes=changes)
             rep.wall_time = time.perf_counter() - start
         elif name in earlier:
             rep = _from_summary(name, earlier[name], out_dir)
@@ -122,6 +135,7 @@ def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
             continue
         reports[name] = rep
     reports = list(reports.values()) + [goda_reference()]
-    summary = {"_size": size, "_scheme": scheme, **{r.name: _summary(r) for r in reports}}
+    summary = {"_size": size, "_scheme": scheme, "_set": _set_options(changes),
+               **{r.name: _summary(r) for r in reports}}
     summary_path.write_text(json.dumps(summary, indent=2) + "\n")
-    return write_report(reports, out_dir / "report.md", size, scheme), reports
+    return write_report(reports, out_dir / "report.md", size, scheme, changes), reports

@@ -25,8 +25,8 @@ from seawall.reduce.reduction import reduce_run
 from seawall.scene import Scene, geometry
 from seawall.scene.paddle import absorb_band, settings
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import (case_scene, gauge_split, largest_offset, run,
-                                               save_figure)
+from seawall.studies.validation.common import (Changes, case_scene, gauge_split,
+                                               largest_offset, run, save_figure)
 
 KR_TARGET = 0.1
 """The paddle's reflection coefficient with absorption on must stay below this."""
@@ -53,8 +53,9 @@ def window(scene: Scene) -> tuple[float, float]:
 
 
 def absorption(size: str, out_dir: Path, scheme: str | None = None,
-               ranks: int | None = None) -> CaseReport:
-    base = case_scene("absorption", "flume_absorption", size, scheme=scheme, ranks=ranks)
+               ranks: int | None = None, changes: Changes = None) -> CaseReport:
+    base = case_scene("absorption", "flume_absorption", size, scheme=scheme, ranks=ranks,
+                      changes=changes)
     rep = CaseReport("absorption", "Absorbing paddle: reflection coefficient of a wave group "
                      "coming back from the far wall", "flume_absorption.toml",
                      base.resolution.dx, geometry.particle_counts(base)["total"], 0.0)

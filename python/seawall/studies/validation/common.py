@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -19,6 +21,9 @@ from seawall.run.rundir import WALL_DUMP, RunDir
 from seawall.run.runtime import repo_root
 from seawall.scene import Scene, derived, load_scene
 from seawall.scene.paddle import settings
+
+Changes = Mapping[str, Any] | None
+"""A case's scene changes (Scene.replace keys), applied last: `seawall validate --set`."""
 
 # (dx [m], t_end [s]) per case and size; "full" gives the documented numbers
 SIZES = {
@@ -58,20 +63,23 @@ def scene_file(name: str) -> Path:
 
 
 def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False,
-               scheme: str | None = None, ranks: int | None = None) -> Scene:
+               scheme: str | None = None, ranks: int | None = None,
+               changes: Changes = None) -> Scene:
     """The case's scene at the size's dx and t_end, with `scheme` and `ranks` (None: the
-    scene's own); wide_band: dump fluid out to 4h + dx from the wall, enough for probes set
-    back from the face by up to 2h."""
+    scene's own) and the user's `changes` (Scene.replace keys, `seawall validate --set`)
+    last; wide_band: dump fluid out to 4h + dx from the wall, enough for probes set back from
+    the face by up to 2h."""
     dx, t_end = SIZES[size][case]
     base = load_scene(scene_file(scene_name))
     if scheme is not None:
         base = base.replace({"scheme.name": scheme})
-    changes = {"resolution.dx": dx, "time.t_end": t_end}
+    sized = {"resolution.dx": dx, "time.t_end": t_end}
     if ranks is not None:
-        changes["run.ranks"] = ranks
+        sized["run.ranks"] = ranks
     if wide_band:
-        changes["output.probe_band"] = 4.0 * base.resolution.h_over_dx * dx + dx
-    return base.replace(changes)
+        sized["output.probe_band"] = 4.0 * base.resolution.h_over_dx * dx + dx
+    scene = base.replace(sized)
+    return scene.replace(changes) if changes else scene
 
 
 def run(scene: Scene, run_dir: Path) -> tuple[Path, float]:

@@ -15,14 +15,15 @@ from seawall.studies.metrics import (DECOURCY_WINDOW, P1_HEIGHT, P1_PLATEAU, P1_
                                       P1_SCATTER_WINDOW, P1_TARGETS, P1Errors, buchner_reference,
                                       decourcy_reference, front_metric, p1_errors, p1_index,
                                       plot_front, sensor_errors)
-from seawall.studies.validation.common import (TREATMENTS, case_scene, estimates,
+from seawall.studies.validation.common import (Changes, TREATMENTS, case_scene, estimates,
                                                estimator_label, front_position, run,
                                                save_figure, tname, tprefix)
 
 
 def dambreak_front(size: str, out_dir: Path, scheme: str | None = None,
-                   ranks: int | None = None) -> CaseReport:
-    scene = case_scene("front", "dambreak_martin_moyce", size, scheme=scheme, ranks=ranks)
+                   ranks: int | None = None, changes: Changes = None) -> CaseReport:
+    scene = case_scene("front", "dambreak_martin_moyce", size, scheme=scheme, ranks=ranks,
+                       changes=changes)
     dx = scene.resolution.dx
     run_dir, wall = run(scene, out_dir / "front")
     a, g = scene.geometry.fill_length, scene.fluid.g
@@ -42,11 +43,12 @@ def dambreak_front(size: str, out_dir: Path, scheme: str | None = None,
 
 
 def dambreak_p1(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS,
-                scheme: str | None = None, ranks: int | None = None) -> CaseReport:
+                scheme: str | None = None, ranks: int | None = None,
+                changes: Changes = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("p1", "dambreak_buchner", size, wide_band=True,
-                           scheme=scheme, ranks=ranks).replace({"walls.treatment": treatment})
+        scene = case_scene("p1", "dambreak_buchner", size, wide_band=True, scheme=scheme,
+                           ranks=ranks, changes=changes).replace({"walls.treatment": treatment})
         rep = p1_case(rep, scene, out_dir, treatment)
     return rep
 

@@ -14,7 +14,7 @@ from seawall.reduce.gauges import wave_heights
 from seawall.reduce.reduction import reduce_run
 from seawall.scene import Scene, derived, geometry, paddle_motion
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import (RAMP_FRACTION, TREATMENTS, case_scene, run,
+from seawall.studies.validation.common import (Changes, RAMP_FRACTION, TREATMENTS, case_scene, run,
                                                save_figure, tname, tprefix)
 
 def gauge_windows(scene: Scene) -> list[tuple[float, float]]:
@@ -31,11 +31,12 @@ def gauge_windows(scene: Scene) -> list[tuple[float, float]]:
 
 
 def flume(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS,
-          scheme: str | None = None, ranks: int | None = None) -> CaseReport:
+          scheme: str | None = None, ranks: int | None = None,
+          changes: Changes = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("flume", "flume_biesel", size, scheme=scheme, ranks=ranks).replace(
-            {"walls.treatment": treatment})
+        scene = case_scene("flume", "flume_biesel", size, scheme=scheme, ranks=ranks,
+                           changes=changes).replace({"walls.treatment": treatment})
         rep = flume_case(rep, scene, out_dir, treatment)
     return rep
 

@@ -13,11 +13,11 @@ import numpy as np
 from seawall.io.results import read_results
 from seawall.model import waves
 from seawall.reduce.reduction import reduce_run
-from seawall.scene import Scene, derived, geometry, load_scene, paddle_motion
+from seawall.scene import Scene, derived, geometry, paddle_motion
 from seawall.studies.harness import CaseReport, Metric, running_mean
 from seawall.studies.metrics import data_rows
-from seawall.studies.validation.common import (RAMP_FRACTION, SIZES, run, save_figure,
-                                               scene_file, tname)
+from seawall.studies.validation.common import (RAMP_FRACTION, Changes, case_scene, run,
+                                               save_figure, tname)
 
 GODA_SMOOTH = 0.2  # s: running mean that removes the acoustic noise (2 depth / c0 ~ 0.13 s)
 GODA_WET_THRESHOLD = 0.05  # kernel sum of a wet probe (reducer default 0.2; see goda_wall)
@@ -54,13 +54,12 @@ def _at_still_water(z: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 
 def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami",
-              scheme: str | None = None, ranks: int | None = None) -> CaseReport:
-    dx, t_end = SIZES[size]["goda_wall"]
-    base = load_scene(scene_file("seawall_regular"))
-    scene = base.replace({**({"scheme.name": scheme} if scheme else {}),
-                          **({"run.ranks": ranks} if ranks is not None else {}),
-                          "resolution.dx": dx, "time.t_end": t_end, "walls.treatment": treatment,
-                          "output.snapshot_interval": 0.0, "output.restart_interval": 0.0})
+              scheme: str | None = None, ranks: int | None = None,
+              changes: Changes = None) -> CaseReport:
+    scene = case_scene("goda_wall", "seawall_regular", size, scheme=scheme, ranks=ranks,
+                       changes=changes).replace(
+        {"walls.treatment": treatment, "output.snapshot_interval": 0.0,
+         "output.restart_interval": 0.0})
     d = derived(scene)
     run_dir, wall = run(scene, out_dir / tname("goda_wall", treatment))
     # the default wet threshold (0.2) drops the probes within ~dx of the surface: at these dx
@@ -82,7 +81,7 @@ def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami",
     p_swl_raw = float(np.nanmax(_at_still_water(z, wave_p)[sel]))
     p_swl = float(np.nanmax(running_mean(t, _at_still_water(z, wave_p), GODA_SMOOTH)[sel]))
     rep = CaseReport("goda_wall", "Seawall vs Goda (2000): non-breaking regular wave on the "
-                     "1:20 slope", "seawall_regular.toml", dx,
+                     "1:20 slope", "seawall_regular.toml", scene.resolution.dx,
                      geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
     rep.metrics.append(Metric(f"max wave pressure at the still-water level / Goda p1, "
                               f"{GODA_SMOOTH:g} s running mean", p_swl / ref.p1, "-"))
@@ -112,7 +111,8 @@ def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami",
     ax.set_xlabel("wave pressure p - rho g max(-z, 0) [kPa]")
     ax.set_ylabel("z above still water [m]")
     ax.set_ylim(-h - 0.2, ref.eta_star + 0.5)
-    ax.set_title(f"Seawall, regular wave H = {H_wall:.2f} m, T = {T:.3g} s, dx = {dx:g} m",
+    ax.set_title(f"Seawall, regular wave H = {H_wall:.2f} m, T = {T:.3g} s, "
+                 f"dx = {scene.resolution.dx:g} m",
                  fontsize=8)
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)

@@ -14,7 +14,7 @@ from seawall.run.log import parse_thermo
 from seawall.scene import Scene, derived, geometry
 from seawall.studies.harness import CaseReport
 from seawall.studies.metrics import hydrostatic_drift, hydrostatic_error
-from seawall.studies.validation.common import (AVERAGE_LAST, TREATMENTS, case_scene,
+from seawall.studies.validation.common import (Changes, AVERAGE_LAST, TREATMENTS, case_scene,
                                                estimates, estimator_label, run, save_figure,
                                                tname, tprefix)
 
@@ -25,11 +25,13 @@ DRIFT_TARGET = 0.01
 
 
 def hydrostatic(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS,
-                scheme: str | None = None, ranks: int | None = None) -> CaseReport:
+                scheme: str | None = None, ranks: int | None = None,
+                changes: Changes = None) -> CaseReport:
     rep = None
     for treatment in treatments:
         scene = case_scene("hydrostatic", "tank_hydrostatic", size, wide_band=True,
-                           scheme=scheme, ranks=ranks).replace({"walls.treatment": treatment})
+                           scheme=scheme, ranks=ranks, changes=changes).replace(
+            {"walls.treatment": treatment})
         rep = _hydrostatic_one(rep, scene, size, out_dir, treatment)
     return rep
 

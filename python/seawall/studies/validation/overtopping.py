@@ -25,7 +25,7 @@ from seawall.reduce.overtopping import Overtopping
 from seawall.reduce.reduction import reduce_run
 from seawall.scene import Scene, derived, geometry
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import case_scene, gauge_split, run, save_figure
+from seawall.studies.validation.common import Changes, case_scene, gauge_split, run, save_figure
 from seawall.studies.validation.sea_state import F_BAND, windows
 
 FLUMES = (("non-impulsive", "overtopping_nonimpulsive", False),
@@ -34,10 +34,11 @@ FLUMES = (("non-impulsive", "overtopping_nonimpulsive", False),
 
 
 def overtopping(size: str, out_dir: Path, scheme: str | None = None,
-                ranks: int | None = None) -> CaseReport:
+                ranks: int | None = None, changes: Changes = None) -> CaseReport:
     rep = None
     for label, name, foreshore in FLUMES:
-        scene = case_scene(f"overtopping_{label}", name, size, scheme=scheme, ranks=ranks)
+        scene = case_scene(f"overtopping_{label}", name, size, scheme=scheme, ranks=ranks,
+                           changes=changes)
         run_dir, wall = run(scene, out_dir / name)
         res = read_results(reduce_run(run_dir))
         if rep is None:

@@ -29,8 +29,8 @@ from seawall.reduce.reduction import reduce_run
 from seawall.scene import Scene, geometry
 from seawall.scene.paddle import scene_series, settings
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import (case_scene, gauge_split, largest_offset, run,
-                                               save_figure)
+from seawall.studies.validation.common import (Changes, case_scene, gauge_split,
+                                               largest_offset, run, save_figure)
 
 F_BAND = (0.5, 3.0)
 """The analysed band in units of the peak frequency: the band the components fill."""
@@ -96,8 +96,9 @@ def shoaling(scene: Scene, h_from: float, h_to: float) -> float:
 
 
 def sea_state(size: str, out_dir: Path, scheme: str | None = None,
-              ranks: int | None = None) -> CaseReport:
-    scene = case_scene("sea_state", "seawall_jonswap", size, scheme=scheme, ranks=ranks)
+              ranks: int | None = None, changes: Changes = None) -> CaseReport:
+    scene = case_scene("sea_state", "seawall_jonswap", size, scheme=scheme, ranks=ranks,
+                       changes=changes)
     # the sea state as long as the run: its Hm0 and Tp need many more waves than the scene's
     # 60 s show (a 30 s window of it holds 4 std = 0.49 m of its Hs = 0.8 m)
     scene = scene.replace({"paddle.duration": scene.time.t_end})
@@ -118,11 +119,12 @@ def sea_state(size: str, out_dir: Path, scheme: str | None = None,
 
 
 def calibration(size: str, out_dir: Path, scheme: str | None = None,
-                ranks: int | None = None) -> CaseReport:
+                ranks: int | None = None, changes: Changes = None) -> CaseReport:
     """The sea state of `sea_state` in its calibration flume (jonswap_calibration.toml: flat
     at the paddle's depth, no seawall, a damping zone at the far end), analysed the same way:
     what the paddle and the flume make of the target before the slope and the wall."""
-    scene = case_scene("calibration", "jonswap_calibration", size, scheme=scheme, ranks=ranks)
+    scene = case_scene("calibration", "jonswap_calibration", size, scheme=scheme, ranks=ranks,
+                       changes=changes)
     scene = scene.replace({"paddle.duration": scene.time.t_end})
     run_dir, wall = run(scene, out_dir / "calibration")
     res = read_results(reduce_run(run_dir))
