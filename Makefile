@@ -26,13 +26,16 @@ setup: $(STAMP) $(PLUGIN) $(DUMPPARSE) $(WALLSUMS)
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test]'
+	# --no-compile: bytecode is compiled on first import, for the modules used, not all
+	$(PY) -m pip install --quiet --no-compile -e '.[test]'
 	# `source .venv/bin/activate` then gives plain `lmp` / `mpirun` our plugin
 	grep -q LAMMPS_PLUGIN_PATH $(VENV)/bin/activate || printf '\n# seawall: auto-load the LAMMPS plugin\nexport LAMMPS_PLUGIN_PATH=%s\nexport OMP_NUM_THREADS=$${OMP_NUM_THREADS:-1}\n' "$(CURDIR)/lammps_plugins" >> $(VENV)/bin/activate
 	touch $@
 
+# the plugin's sources compiled in parallel, one job per core (about half of a fresh clone's set-up)
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 $(PLUGIN): $(STAMP) $(wildcard lammps_plugins/*.cpp lammps_plugins/*.h) lammps_plugins/Makefile
-	$(MAKE) -C lammps_plugins VENV=$(CURDIR)/$(VENV)
+	$(MAKE) -C lammps_plugins -j$(JOBS) VENV=$(CURDIR)/$(VENV)
 
 plugin: $(PLUGIN)
 
