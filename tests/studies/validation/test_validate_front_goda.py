@@ -25,6 +25,7 @@ def test_report_and_summary_are_written(ci):
         assert title in text
     summary = json.loads((out / "summary.json").read_text())
     assert summary.pop("_size") == "ci" and summary.pop("_scheme") is None
+    assert summary.pop("_set") == []  # no --set
     assert set(summary) == {"front", "goda_wall", "goda"}
     check_outputs(reports)
 
