@@ -13,7 +13,7 @@ eta = Re{a e^(i(omega t - k s))}, that reading is Re{a e^(i omega t) G(k)} with
     G(k) = B_1(k) - c1 (B_2(k) - B_1(k)) / (c2 - c1),   B_k(k) = (1/w) int W_k(s) e^(-iks) ds
 
 G = 1 + k^2 c1 c2 / 2 + ... : the linear extrapolation of the wave's curvature reads it
-high, by 7 % for the peak of seawall_jonswap (kw = 0.45) and more for shorter waves.  An
+high, by 6 % for the peak of seawall_jonswap (kw = 0.45) and more for shorter waves.  An
 absorber that compares this reading with the true elevation at the face takes the excess
 for a reflected wave and absorbs part of the wave it makes; compared with the target as
 the bands read it (:func:`band_reading`, the table's third column) it answers only to
@@ -30,6 +30,8 @@ import numpy as np
 from seawall.model import waves
 from seawall.model.physics import STANDARD_GRAVITY
 
+__all__ = ["EDGE_FRAC", "band_weights", "centroids", "face_reading", "band_reading"]
+
 EDGE_FRAC = 0.25
 """The bands' soft-edge width / w (fix wave/paddle's edge_frac)."""
 _NODES = 48  # Gauss-Legendre nodes per piece of the weights (exact to round-off for kw < 20)
@@ -37,8 +39,8 @@ _NODES = 48  # Gauss-Legendre nodes per piece of the weights (exact to round-off
 
 def band_weights(s, w: float) -> tuple[np.ndarray, np.ndarray]:
     """(W_1, W_2) [-] of the two bands at the distances s [m] from the face, width w [m]:
-    1 inside, a linear ramp over k w +- e/2 (e = EDGE_FRAC w) at the outer edges; 0 at s <= 0
-    and W_1 + W_2 = 1 on (0, 2w - e/2)."""
+    1 inside, linear ramps at the outer edges (over w +- e/2 for the first band, 2w +- e/2
+    for the second; e = EDGE_FRAC w); 0 at s <= 0 and W_1 + W_2 = 1 on (0, 2w - e/2)."""
     s = np.asarray(s, dtype=float)
     e = EDGE_FRAC * w
 
@@ -105,6 +107,3 @@ def _reading_or_one(k: np.ndarray, w: float) -> np.ndarray:
     for i in range(1, k.size, 512):
         out[i:i + 512] = face_reading(k[i:i + 512], w)
     return out
-
-
-__all__ = ["EDGE_FRAC", "band_weights", "centroids", "face_reading", "band_reading"]
