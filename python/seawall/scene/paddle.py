@@ -3,10 +3,11 @@
 :func:`paddle_form` tells the form from the fields given (sections.PaddleLaw), FORM_FIELDS
 lists each form's own fields, :func:`settings` resolves a table form's defaults and
 :func:`paddle_series` computes its motion (seawall.model.paddle_series) at the still-water
-depth at the paddle.  An eq6 or regular paddle with active absorption runs from a table of
+depth at the paddle. An eq6 or regular paddle with active absorption runs from a table of
 its law (:func:`law_series`: absorption needs the target elevation, the table's third
-column, as the absorber reads it: :func:`absorber_target`); :func:`uses_table` tells whether a scene's paddle has a table.  validate.py checks
-the forms with these, run/ writes the table.
+column, as the absorber reads it: :func:`absorber_target`); :func:`uses_table` tells whether
+a scene's paddle has a table. validate.py checks the forms with these, run/ writes the
+table.
 """
 
 from __future__ import annotations

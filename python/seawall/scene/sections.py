@@ -282,8 +282,8 @@ class Damping(_Section):
     of the incident waves).
 
     length  the zone's length [m]: it covers x_wall - length <= x <= x_wall, the whole depth.
-            Required in the table; a scene without [damping] has no zone.  One wavelength of the longest wave that matters or more
-            (docs/model.md "The damping zone").
+            Required in the table; a scene without [damping] has no zone.  One wavelength
+            of the longest wave that matters or more (docs/model.md "The damping zone").
     rate    the damping rate at the far wall [1/s]: the fluid in the zone feels the force
             -m rate s^2 v, s = (x - x_wall + length) / length rising from 0 at the zone's
             start to 1 at the wall (DualSPHysics' damping zone, redumax, written as a force
@@ -400,8 +400,8 @@ class Run(_Section):
 # Section table name -> class, in TOML order.
 SECTIONS: dict[str, type] = {
     "geometry": Geometry, "fluid": Fluid, "resolution": Resolution, "paddle": PaddleLaw,
-    "walls": Walls, "damping": Damping, "time": Time, "output": Output, "guard": Guard, "scheme": SchemeChoice,
-    "run": Run,
+    "walls": Walls, "damping": Damping, "time": Time, "output": Output, "guard": Guard,
+    "scheme": SchemeChoice, "run": Run,
 }
 OPTIONAL_SECTIONS = ("paddle", "damping")  # absent from a file: None (no paddle, no zone)
 DEFAULTED_SECTIONS = {"walls": Walls, "guard": Guard, "scheme": SchemeChoice,

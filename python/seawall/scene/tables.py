@@ -45,8 +45,8 @@ def read_tables(d: Mapping[str, Any]) -> tuple[dict[str, Any], list[Problem]]:
     the mapping shows (unknown keys, a section that is not a table).
 
     Missing optional tables are left out (Scene's defaults, or no paddle, no damping zone);
-    keys set to None count as absent; a missing required value is passed as None, so that the validator
-    reports it with the rest.
+    keys set to None count as absent; a missing required value is passed as None, so that
+    the validator reports it with the rest.
     """
     problems: list[Problem] = []
     for key in d:
