@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from seawall.model.paddle import paddle_position, paddle_velocity
-from testkit.lammps import box_2d, lammps_error, new_lammps, positions_by_id, sim_time
+from testkit.lammps import (box_2d, box_2d_script, lammps_error, new_lammps, positions_by_id,
+                            sim_time)
 from testkit.paddle import LAW, OFFSETS, TABLE_T, TABLE_X, Y, write_table
 
 
@@ -266,15 +267,7 @@ def test_table_on_two_ranks_moves_atoms_of_both(tmp_path):
     ys = np.linspace(0.1, 2.9, 8)
     atoms = "\n".join(f"create_atoms 1 single {LAW['x0']} {y} 0.0 units box" for y in ys)
     script = tmp_path / "table_mpi.in"
-    script.write_text(f"""dimension 2
-units si
-atom_style sph
-atom_modify map array
-boundary f f p
-processors 1 2 1
-region box block -2 6 0 3 -0.1 0.1
-create_box 1 box
-mass 1 1.0
+    script.write_text(box_2d_script(-2, 6, 0, 3, 1, processors="1 2 1") + f"""mass 1 1.0
 timestep 1e-3
 {atoms}
 fix pad all wave/paddle {LAW['x0']} table {table}

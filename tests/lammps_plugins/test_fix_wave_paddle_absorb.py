@@ -7,7 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from testkit.lammps import box_2d, lammps_error, new_lammps, positions_by_id, sim_time
+from testkit.lammps import (box_2d, box_2d_script, lammps_error, new_lammps, positions_by_id,
+                            sim_time)
 from testkit.paddle import LAW, OFFSETS, TABLE_T, TABLE_X, Y, write_table
 
 
@@ -194,15 +195,7 @@ def test_absorb_sums_the_band_over_two_ranks(tmp_path):
     fluid = "\n".join(f"create_atoms 2 single {x} {y} 0.0 units box"
                       for x in FLUID_X for y in ys)
     script = tmp_path / "absorb_mpi.in"
-    script.write_text(f"""dimension 2
-units si
-atom_style sph
-atom_modify map array
-boundary f f p
-processors 1 * 1
-region box block -2 6 0 3 -0.1 0.1
-create_box 2 box
-mass 1 1.0
+    script.write_text(box_2d_script(-2, 6, 0, 3, 2, processors="1 * 1") + f"""mass 1 1.0
 mass 2 {FLUID_MASS}
 timestep 1e-3
 {paddle}

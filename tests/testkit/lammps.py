@@ -12,17 +12,19 @@ def new_lammps(args: list[str] | None = None):
     return open_lammps(["-log", "none", "-screen", "none", "-nocite", *(args or [])])
 
 
+def box_2d_script(xlo: float, xhi: float, ylo: float, yhi: float, ntypes: int,
+                  processors: str | None = None) -> str:
+    """The commands of a 2D SI box with atom_style sph (atom map on), fixed x/y walls,
+    periodic z; `processors` (e.g. "1 2 1") fixes the rank grid (input files of mpi tests)."""
+    grid = f"processors {processors}\n" if processors else ""
+    return (f"dimension 2\nunits si\natom_style sph\natom_modify map array\n"
+            f"boundary f f p\n{grid}region box block {xlo} {xhi} {ylo} {yhi} -0.1 0.1\n"
+            f"create_box {ntypes} box\n")
+
+
 def box_2d(lmp, xlo: float, xhi: float, ylo: float, yhi: float, ntypes: int) -> None:
     """A 2D SI box with atom_style sph (atom map on), fixed x/y walls, periodic z."""
-    lmp.commands_string(f"""
-        dimension 2
-        units si
-        atom_style sph
-        atom_modify map array
-        boundary f f p
-        region box block {xlo} {xhi} {ylo} {yhi} -0.1 0.1
-        create_box {ntypes} box
-    """)
+    lmp.commands_string(box_2d_script(xlo, xhi, ylo, yhi, ntypes))
 
 
 def fluid_atoms(*xy: tuple[float, float], yhi: float = 2.0, ntypes: int = 1) -> str:

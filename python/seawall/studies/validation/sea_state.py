@@ -36,6 +36,8 @@ F_BAND = (0.5, 3.0)
 """The analysed band in units of the peak frequency: the band the components fill."""
 TARGET = 0.05
 """Hm0 and the peak period within this of the target."""
+KR_ZONE = 0.1
+"""The damping zone's reflection coefficient below this (as the absorbing paddle's)."""
 
 
 def fit_tp(f, s, gamma: float, tp_guess: float) -> float:
@@ -97,25 +99,15 @@ def shoaling(scene: Scene, h_from: float, h_to: float) -> float:
 
 def sea_state(size: str, out_dir: Path, scheme: str | None = None,
               ranks: int | None = None, changes: Changes = None) -> CaseReport:
-    scene = case_scene("sea_state", "seawall_jonswap", size, scheme=scheme, ranks=ranks,
-                       changes=changes)
-    # the sea state as long as the run: its Hm0 and Tp need many more waves than the scene's
-    # 60 s show (a 30 s window of it holds 4 std = 0.49 m of its Hs = 0.8 m)
-    scene = scene.replace({"paddle.duration": scene.time.t_end})
-    run_dir, wall = run(scene, out_dir / "sea_state")
-    res = read_results(reduce_run(run_dir))
-    rep = CaseReport("sea_state", "JONSWAP sea state: Hm0 and peak period of the incident "
-                     "waves at the seawall's toe vs the target", "seawall_jonswap.toml",
-                     scene.resolution.dx, geometry.particle_counts(scene)["total"], wall,
-                     run_dir=run_dir)
-    rep.metrics += toe_metrics(scene, res, out_dir / "sea_state.png")
-    rep.figures.append(out_dir / "sea_state.png")
-    s = settings(scene.paddle, scene.time.t_end)
-    rep.notes.append(f"Hs = {s['Hs']:g} m, Tp = {s['Tp']:g} s, gamma {s['gamma']:g}, "
-                     f"{s['duration']:g} s with {s['ramp']:g} s tapers, seed {s['seed']}; "
-                     f"gauges at x = {list(scene.output.gauges)} m; absorption "
-                     f"{'on' if scene.paddle.absorb else 'off'}; scheme {scene.scheme.name}")
-    return rep
+    def note(scene: Scene, s: dict) -> str:
+        return (f"Hs = {s['Hs']:g} m, Tp = {s['Tp']:g} s, gamma {s['gamma']:g}, "
+                f"{s['duration']:g} s with {s['ramp']:g} s tapers, seed {s['seed']}; "
+                f"gauges at x = {list(scene.output.gauges)} m; absorption "
+                f"{'on' if scene.paddle.absorb else 'off'}; scheme {scene.scheme.name}")
+
+    return _sea_state_case("sea_state", "seawall_jonswap", "JONSWAP sea state: Hm0 and peak "
+                           "period of the incident waves at the seawall's toe vs the target",
+                           note, size, out_dir, scheme, ranks, changes)
 
 
 def calibration(size: str, out_dir: Path, scheme: str | None = None,
@@ -123,29 +115,37 @@ def calibration(size: str, out_dir: Path, scheme: str | None = None,
     """The sea state of `sea_state` in its calibration flume (jonswap_calibration.toml: flat
     at the paddle's depth, no seawall, a damping zone at the far end), analysed the same way:
     what the paddle and the flume make of the target before the slope and the wall."""
-    scene = case_scene("calibration", "jonswap_calibration", size, scheme=scheme, ranks=ranks,
-                       changes=changes)
+    def note(scene: Scene, s: dict) -> str:
+        return (f"Hs = {s['Hs']:g} m, Tp = {s['Tp']:g} s, seed {s['seed']}, "
+                f"{s['duration']:g} s; flat {scene.geometry.ds:g} m; gauges at x = "
+                f"{list(scene.output.gauges)} m; damping zone {scene.damping.length:g} m "
+                f"at {scene.damping.rate:g} 1/s; scheme {scene.scheme.name}")
+
+    return _sea_state_case("calibration", "jonswap_calibration", "JONSWAP sea state without "
+                           "the seawall: Hm0 and peak period of the waves at the gauges vs the "
+                           "target, the damping zone's reflection", note, size, out_dir, scheme,
+                           ranks, changes, where="at the gauges (no seawall)",
+                           reflector="the damping zone's reflection", kr_target=KR_ZONE)
+
+
+def _sea_state_case(name: str, scene_name: str, title: str, note, size: str, out_dir: Path,
+                    scheme: str | None, ranks: int | None, changes: Changes,
+                    **where) -> CaseReport:
+    """Run scene_name at the size with its sea state as long as the run, and report
+    :func:`toe_metrics` (`where`: its place and reflector keywords) and note(scene,
+    settings)."""
+    scene = case_scene(name, scene_name, size, scheme=scheme, ranks=ranks, changes=changes)
+    # the sea state as long as the run: its Hm0 and Tp need many more waves than the scene's
+    # 60 s show (a 30 s window of it holds 4 std = 0.49 m of its Hs = 0.8 m)
     scene = scene.replace({"paddle.duration": scene.time.t_end})
-    run_dir, wall = run(scene, out_dir / "calibration")
+    run_dir, wall = run(scene, out_dir / name)
     res = read_results(reduce_run(run_dir))
-    rep = CaseReport("calibration", "JONSWAP sea state without the seawall: Hm0 and peak "
-                     "period of the waves at the gauges vs the target, the damping zone's "
-                     "reflection", "jonswap_calibration.toml", scene.resolution.dx,
+    rep = CaseReport(name, title, f"{scene_name}.toml", scene.resolution.dx,
                      geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
-    rep.metrics += toe_metrics(scene, res, out_dir / "calibration.png",
-                               where="at the gauges (no seawall)",
-                               reflector="the damping zone's reflection", kr_target=KR_ZONE)
-    rep.figures.append(out_dir / "calibration.png")
-    s = settings(scene.paddle, scene.time.t_end)
-    rep.notes.append(f"Hs = {s['Hs']:g} m, Tp = {s['Tp']:g} s, seed {s['seed']}, "
-                     f"{s['duration']:g} s; flat {scene.geometry.ds:g} m; gauges at x = "
-                     f"{list(scene.output.gauges)} m; damping zone {scene.damping.length:g} m "
-                     f"at {scene.damping.rate:g} 1/s; scheme {scene.scheme.name}")
+    rep.metrics += toe_metrics(scene, res, out_dir / f"{name}.png", **where)
+    rep.figures.append(out_dir / f"{name}.png")
+    rep.notes.append(note(scene, settings(scene.paddle, scene.time.t_end)))
     return rep
-
-
-KR_ZONE = 0.1
-"""The damping zone's reflection coefficient below this (as the absorbing paddle's)."""
 
 
 def toe_metrics(scene: Scene, res, figure: Path, where: str = "at the toe",
