@@ -14,7 +14,7 @@ CXXFLAGS ?= -O3 -g -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -fno-mat
 CPPFLAGS += -I. -I$(LMPINC) -I$(VENV)/include -DLAMMPS_SMALLBIG
 LDFLAGS += -shared
 
-SOURCES := seawallplugin.cpp fix_wave_paddle.cpp paddle_spline.cpp fix_wall_sph_lj.cpp fix_sph_guard.cpp fix_sph_guard_stop.cpp fix_sph_guard_atoms.cpp fix_sph_guard_energy.cpp fix_sph_wall_pressure.cpp fix_sph_integrate.cpp \
+SOURCES := seawallplugin.cpp fix_wave_paddle.cpp fix_wave_damping.cpp paddle_spline.cpp fix_wall_sph_lj.cpp fix_sph_guard.cpp fix_sph_guard_stop.cpp fix_sph_guard_atoms.cpp fix_sph_guard_energy.cpp fix_sph_wall_pressure.cpp fix_sph_integrate.cpp \
            pair_sph_taitwater_cubic.cpp pair_sph_wcsph.cpp pair_sph_wcsph_block.cpp pair_sph_wcsph_pair.cpp group_types.cpp
 OBJECTS := $(SOURCES:.cpp=.o)
 TARGET := seawallplugin.so

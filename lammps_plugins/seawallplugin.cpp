@@ -9,6 +9,7 @@
 #include "fix_sph_integrate.h"
 #include "fix_sph_wall_pressure.h"
 #include "fix_wall_sph_lj.h"
+#include "fix_wave_damping.h"
 #include "fix_wave_paddle.h"
 #include "pair_sph_taitwater_cubic.h"
 #include "pair_sph_wcsph.h"
@@ -22,6 +23,11 @@ using namespace LAMMPS_NS;
 static void *wave_paddle_creator(void *lmp, int argc, char **argv)
 {
   return new FixWavePaddle(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
+static void *wave_damping_creator(void *lmp, int argc, char **argv)
+{
+  return new FixWaveDamping(static_cast<LAMMPS *>(lmp), argc, argv);
 }
 
 static void *wall_sph_lj_creator(void *lmp, int argc, char **argv)
@@ -66,6 +72,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.author = "seawall developers";
   plugin.creator.v2 = &wave_paddle_creator;
   plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "wave/damping";
+  plugin.info = "seawall: passive wave-damping zone, -m rate s^2 v rising over the zone";
+  plugin.creator.v2 = &wave_damping_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.name = "wall/sph/lj";

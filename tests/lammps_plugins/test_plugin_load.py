@@ -33,6 +33,7 @@ def test_plugin_load_command_registers_both_styles():
                     "fix p all wave/paddle 0.5 0.1 -1 4\n", env_without_plugin_path())
     assert "fix style plugin wave/paddle" in out, out
     assert "fix style plugin wall/sph/lj" in out, out
+    assert "fix style plugin wave/damping" in out, out
     assert "ERROR" not in out, out
 
 
