@@ -81,7 +81,7 @@ def _variant(args, scheme: str, treatment: str, mach: float) -> tuple:
     if args.t_end:
         changes["time.t_end"] = args.t_end
     changes.update(scene_changes(args.set))
-    scene = case_scene("flume", "flume_biesel", "ci").replace(changes)
+    scene = case_scene("flume", "ci").replace(changes)
     tag = "".join(f"_{item.rpartition('.')[2]}" for item in args.set).replace("=", "")
     out = args.out / f"{scheme}_{treatment.replace('+', '_')}_mach{mach:g}{tag}"
     out.mkdir(parents=True, exist_ok=True)

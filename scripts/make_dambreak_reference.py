@@ -57,7 +57,7 @@ def main() -> None:
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if not args.reuse:
-        scene = case_scene("p1", "dambreak_buchner", "ci")
+        scene = case_scene("p1", "ci")
         with tempfile.TemporaryDirectory() as tmp:
             run = run_scene(scene, Path(tmp) / "run", ranks=1)
             meta = json.loads((run.run_dir / "run.json").read_text())

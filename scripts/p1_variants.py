@@ -50,7 +50,7 @@ def main(argv=None) -> int:
     common = scene_changes(args.set)
     rows = []
     for name, changes in variants.items():
-        base = case_scene("p1", "dambreak_buchner", args.size, scheme=args.scheme)
+        base = case_scene("p1", args.size, scheme=args.scheme)
         base = base.replace(common) if common else base
         scene = base.replace(changes) if changes else base
         h = scene.resolution.h_over_dx * scene.resolution.dx

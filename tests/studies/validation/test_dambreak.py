@@ -11,7 +11,7 @@ from seawall.studies.validation.common import case_scene
 
 
 def test_a_stopped_treatment_is_reported_not_raised(tmp_path, monkeypatch):
-    scene = case_scene("p1", "dambreak_buchner", "ci").replace({"walls.treatment": "lj+adami"})
+    scene = case_scene("p1", "ci").replace({"walls.treatment": "lj+adami"})
     stop = Outcome("speed", 1.0, "atom 1771 at (3.24, 1.05) |v| = 25.4 > vmax = 25", 12.0)
     monkeypatch.setattr(dambreak, "run_case", lambda s, d: stop)
     rep = dambreak.p1_case(None, scene, tmp_path, "lj+adami")

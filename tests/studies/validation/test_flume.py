@@ -18,7 +18,7 @@ def test_flume_decay_reads_a_viscous_decay_back():
     give back that nu and its ratio per wavelength; the target's nu loses 5 % over 3 L."""
     from seawall.model import physics, waves
 
-    scene = case_scene("flume", "flume_biesel", "ci")
+    scene = case_scene("flume", "ci")
     d, p = derived(scene), scene.paddle
     depth = scene.geometry.ds
     L = waves.wavelength(p.period, depth)
@@ -42,7 +42,7 @@ def test_flume_decay_without_artificial_viscosity():
     keeps the whole height."""
     from seawall.model import waves
 
-    scene = case_scene("flume", "flume_biesel", "ci").replace({"fluid.alpha": 0.0})
+    scene = case_scene("flume", "ci").replace({"fluid.alpha": 0.0})
     p, depth = scene.paddle, scene.geometry.ds
     L = waves.wavelength(p.period, depth)
     ell = waves.viscous_decay_length(1e-3, p.period, depth)

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 
 def test_a_later_call_keeps_the_cases_it_does_not_rerun(tmp_path, monkeypatch):
     """validate(cases=...) into a directory keeps the other cases of the same size from
@@ -61,9 +63,34 @@ def test_set_reaches_every_case_and_keeps_reports_apart(tmp_path, monkeypatch):
 def test_case_scene_applies_the_changes_after_the_size():
     from seawall.studies.validation.common import SIZES, case_scene
 
-    scene = case_scene("calibration", "jonswap_calibration", "ci",
+    scene = case_scene("calibration", "ci",
                        changes={"paddle.absorb": False, "paddle.absorb_drift": None,
                                 "damping.rate": 3.0})
     assert scene.resolution.dx == SIZES["ci"]["calibration"][0]
     assert scene.paddle.absorb is False and scene.paddle.absorb_drift is None
     assert scene.damping.rate == 3.0
+
+
+def test_every_case_names_its_scenes():
+    from seawall.studies import validation as val
+    from seawall.studies.validation.common import CASE_SCENES, SIZES, scene_file
+
+    assert set(CASE_SCENES) == set(val.CASES)
+    parts = [p for ps in CASE_SCENES.values() for p in ps]
+    for size in SIZES.values():
+        assert sorted(parts) == sorted(size)
+    assert all(scene_file(n).is_file() for ps in CASE_SCENES.values() for n in ps.values())
+
+
+def test_a_bad_change_for_a_later_case_stops_before_the_first_runs(tmp_path, monkeypatch):
+    """--set damping.rate=500 is out of range for calibration's zone: the error comes before
+    hydrostatic (asked first) has run, and names the field and the range."""
+    from seawall.scene import SceneError
+    from seawall.studies import validation as val
+
+    ran = []
+    monkeypatch.setitem(val.CASES, "hydrostatic", lambda *a, **k: ran.append(a))
+    with pytest.raises(SceneError, match=r"damping.rate = 500.*\(0, 100\]"):
+        val.validate("ci", tmp_path, ("hydrostatic", "calibration"),
+                     changes={"damping.rate": 500.0})
+    assert ran == [] and not (tmp_path / "summary.json").exists()

@@ -34,7 +34,7 @@ from typing import Any
 from seawall.studies.harness import CaseReport, Metric
 from seawall.studies.report import Markdown, case_section
 from seawall.studies.validation.absorption import absorption
-from seawall.studies.validation.common import SIZES, case_scene, scene_file
+from seawall.studies.validation.common import SIZES, case_scene, check_scenes, scene_file
 from seawall.studies.validation.dambreak import dambreak_front, dambreak_p1
 from seawall.studies.validation.flume import flume
 from seawall.studies.validation.goda import goda_reference, goda_wall
@@ -110,6 +110,7 @@ def validate(size: str = "ci", out_dir: Path | str = "runs/validation",
     unknown = [c for c in cases if c not in CASES]
     if unknown:
         raise ValueError(f"unknown validation case(s) {unknown}; known: {sorted(CASES)}")
+    check_scenes(cases, size, scheme=scheme, ranks=ranks, changes=changes)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     earlier = {}

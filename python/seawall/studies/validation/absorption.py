@@ -54,10 +54,10 @@ def window(scene: Scene) -> tuple[float, float]:
 
 def absorption(size: str, out_dir: Path, scheme: str | None = None,
                ranks: int | None = None, changes: Changes = None) -> CaseReport:
-    base = case_scene("absorption", "flume_absorption", size, scheme=scheme, ranks=ranks,
+    base = case_scene("absorption", size, scheme=scheme, ranks=ranks,
                       changes=changes)
     rep = CaseReport("absorption", "Absorbing paddle: reflection coefficient of a wave group "
-                     "coming back from the far wall", "flume_absorption.toml",
+                     "coming back from the far wall", f"{base.name}.toml",
                      base.resolution.dx, geometry.particle_counts(base)["total"], 0.0)
     splits = {}
     for absorb in (True, False):

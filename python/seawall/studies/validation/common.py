@@ -38,6 +38,20 @@ SIZES = {
              "overtopping_non-impulsive": (0.025, 90.0),
              "overtopping_impulsive": (0.025, 100.0)},
 }
+# the scene (inputs/scenes/NAME.toml) of each part of each case, by its SIZES key
+CASE_SCENES = {
+    "hydrostatic": {"hydrostatic": "tank_hydrostatic"},
+    "front": {"front": "dambreak_martin_moyce"},
+    "p1": {"p1": "dambreak_buchner"},
+    "flume": {"flume": "flume_biesel"},
+    "goda_wall": {"goda_wall": "seawall_regular"},
+    "absorption": {"absorption": "flume_absorption"},
+    "sea_state": {"sea_state": "seawall_jonswap"},
+    "calibration": {"calibration": "jonswap_calibration"},
+    "overtopping": {"overtopping_non-impulsive": "overtopping_nonimpulsive",
+                    "overtopping_impulsive": "overtopping_impulsive"},
+}
+SCENE_OF = {part: name for parts in CASE_SCENES.values() for part, name in parts.items()}
 # averaging window of the hydrostatic case: the last AVERAGE_LAST s
 AVERAGE_LAST = {"ci": 1.0, "full": 2.0}
 OFFSETS_H = (0.0, 1.0, 2.0)  # Shepard probe set-backs in units of h
@@ -62,15 +76,16 @@ def scene_file(name: str) -> Path:
     return repo_root() / "inputs" / "scenes" / f"{name}.toml"
 
 
-def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False,
+def case_scene(case: str, size: str, wide_band: bool = False,
                scheme: str | None = None, ranks: int | None = None,
                changes: Changes = None) -> Scene:
-    """The case's scene at the size's dx and t_end, with `scheme` and `ranks` (None: the
+    """The scene of `case` (a SIZES key: SCENE_OF) at the size's dx and t_end, with `scheme`
+    and `ranks` (None: the
     scene's own) and the user's `changes` (Scene.replace keys, `seawall validate --set`)
     last; wide_band: dump fluid out to 4h + dx from the wall, enough for probes set back from
     the face by up to 2h."""
     dx, t_end = SIZES[size][case]
-    base = load_scene(scene_file(scene_name))
+    base = load_scene(scene_file(SCENE_OF[case]))
     if scheme is not None:
         base = base.replace({"scheme.name": scheme})
     sized = {"resolution.dx": dx, "time.t_end": t_end}
@@ -80,6 +95,17 @@ def case_scene(case: str, scene_name: str, size: str, wide_band: bool = False,
         sized["output.probe_band"] = 4.0 * base.resolution.h_over_dx * dx + dx
     scene = base.replace(sized)
     return scene.replace(changes) if changes else scene
+
+
+def check_scenes(cases, size: str, scheme: str | None = None, ranks: int | None = None,
+                 changes: Changes = None) -> None:
+    """Build the scene of every part of `cases` (CASE_SCENES keys) as its run will: a bad
+    scheme or `--set` change raises its SceneError (naming the field and the allowed range)
+    here, before any case has run. A case without scenes (a test's stand-in) has nothing to
+    check."""
+    for case in cases:
+        for part in CASE_SCENES.get(case, ()):
+            case_scene(part, size, scheme=scheme, ranks=ranks, changes=changes)
 
 
 def run(scene: Scene, run_dir: Path) -> tuple[Path, float]:

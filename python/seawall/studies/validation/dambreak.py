@@ -22,7 +22,7 @@ from seawall.studies.validation.common import (Changes, TREATMENTS, case_scene, 
 
 def dambreak_front(size: str, out_dir: Path, scheme: str | None = None,
                    ranks: int | None = None, changes: Changes = None) -> CaseReport:
-    scene = case_scene("front", "dambreak_martin_moyce", size, scheme=scheme, ranks=ranks,
+    scene = case_scene("front", size, scheme=scheme, ranks=ranks,
                        changes=changes)
     dx = scene.resolution.dx
     run_dir, wall = run(scene, out_dir / "front")
@@ -30,7 +30,7 @@ def dambreak_front(size: str, out_dir: Path, scheme: str | None = None,
     t, x = front_position(run_dir, scene)
     T, Z = t * math.sqrt(2 * g / a), x / a
     rep = CaseReport("front", "Dam-break surge front vs Martin & Moyce (1952)",
-                     "dambreak_martin_moyce.toml", dx, geometry.particle_counts(scene)["total"],
+                     f"{scene.name}.toml", dx, geometry.particle_counts(scene)["total"],
                      wall, run_dir=run_dir)
     rep.metrics.append(front_metric(T, Z))
     rep.add("a / dx", a / dx, "-")
@@ -47,7 +47,7 @@ def dambreak_p1(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMEN
                 changes: Changes = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("p1", "dambreak_buchner", size, wide_band=True, scheme=scheme,
+        scene = case_scene("p1", size, wide_band=True, scheme=scheme,
                            ranks=ranks, changes=changes).replace({"walls.treatment": treatment})
         rep = p1_case(rep, scene, out_dir, treatment)
     return rep
@@ -88,7 +88,7 @@ def p1_case(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: str)
     H, g, rho = scene.geometry.ds, scene.fluid.g, scene.fluid.rho0
     if rep is None:
         rep = CaseReport("p1", "Dam break, wall pressure P1 vs Buchner (2002)",
-                         "dambreak_buchner.toml", dx, geometry.particle_counts(scene)["total"],
+                         f"{scene.name}.toml", dx, geometry.particle_counts(scene)["total"],
                          outcome.wall_time, run_dir=run_dir)
         rep.notes.append(p1_experiment_note())
     if outcome.status != "ok":  # the guard stopped it (or LAMMPS failed): say so, no metrics

@@ -35,7 +35,7 @@ def flume(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMENTS,
           changes: Changes = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("flume", "flume_biesel", size, scheme=scheme, ranks=ranks,
+        scene = case_scene("flume", size, scheme=scheme, ranks=ranks,
                            changes=changes).replace({"walls.treatment": treatment})
         rep = flume_case(rep, scene, out_dir, treatment)
     return rep
@@ -53,7 +53,7 @@ def flume_case(rep: CaseReport | None, scene: Scene, out_dir: Path, treatment: s
     L = waves.wavelength(p.period, depth, scene.fluid.g)
     if rep is None:
         rep = CaseReport("flume", "Piston wavemaker flume: wave height at 1-3 wavelengths vs the "
-                         "Biesel target", "flume_biesel.toml", scene.resolution.dx,
+                         "Biesel target", f"{scene.name}.toml", scene.resolution.dx,
                          geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
     else:
         rep.wall_time = (rep.wall_time or 0.0) + wall

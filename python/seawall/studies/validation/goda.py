@@ -56,7 +56,7 @@ def _at_still_water(z: np.ndarray, p: np.ndarray) -> np.ndarray:
 def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami",
               scheme: str | None = None, ranks: int | None = None,
               changes: Changes = None) -> CaseReport:
-    scene = case_scene("goda_wall", "seawall_regular", size, scheme=scheme, ranks=ranks,
+    scene = case_scene("goda_wall", size, scheme=scheme, ranks=ranks,
                        changes=changes).replace(
         {"walls.treatment": treatment, "output.snapshot_interval": 0.0,
          "output.restart_interval": 0.0})
@@ -81,7 +81,7 @@ def goda_wall(size: str, out_dir: Path, treatment: str = "lj+adami",
     p_swl_raw = float(np.nanmax(_at_still_water(z, wave_p)[sel]))
     p_swl = float(np.nanmax(running_mean(t, _at_still_water(z, wave_p), GODA_SMOOTH)[sel]))
     rep = CaseReport("goda_wall", "Seawall vs Goda (2000): non-breaking regular wave on the "
-                     "1:20 slope", "seawall_regular.toml", scene.resolution.dx,
+                     "1:20 slope", f"{scene.name}.toml", scene.resolution.dx,
                      geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
     rep.metrics.append(Metric(f"max wave pressure at the still-water level / Goda p1, "
                               f"{GODA_SMOOTH:g} s running mean", p_swl / ref.p1, "-"))

@@ -29,7 +29,7 @@ def hydrostatic(size: str, out_dir: Path, treatments: tuple[str, ...] = TREATMEN
                 changes: Changes = None) -> CaseReport:
     rep = None
     for treatment in treatments:
-        scene = case_scene("hydrostatic", "tank_hydrostatic", size, wide_band=True,
+        scene = case_scene("hydrostatic", size, wide_band=True,
                            scheme=scheme, ranks=ranks, changes=changes).replace(
             {"walls.treatment": treatment})
         rep = _hydrostatic_one(rep, scene, size, out_dir, treatment)
@@ -43,7 +43,7 @@ def _hydrostatic_one(rep: CaseReport | None, scene: Scene, size: str, out_dir: P
     tp = tprefix(treatment)
     run_dir, wall = run(scene, out_dir / tname("hydrostatic", treatment))
     if rep is None:
-        rep = CaseReport("hydrostatic", "Hydrostatic tank (no paddle)", "tank_hydrostatic.toml",
+        rep = CaseReport("hydrostatic", "Hydrostatic tank (no paddle)", f"{scene.name}.toml",
                          scene.resolution.dx, geometry.particle_counts(scene)["total"], wall,
                          run_dir=run_dir)
     rep.notes.append(f"{treatment}: {geometry.particle_counts(scene)['total']} particles, run "

@@ -25,11 +25,12 @@ from seawall.reduce.overtopping import Overtopping
 from seawall.reduce.reduction import reduce_run
 from seawall.scene import Scene, derived, geometry
 from seawall.studies.harness import CaseReport, Metric
-from seawall.studies.validation.common import Changes, case_scene, gauge_split, run, save_figure
+from seawall.studies.validation.common import (SCENE_OF, Changes, case_scene, gauge_split, run,
+                                               save_figure)
 from seawall.studies.validation.sea_state import F_BAND, windows
 
-FLUMES = (("non-impulsive", "overtopping_nonimpulsive", False),
-          ("impulsive", "overtopping_impulsive", True))
+FLUMES = tuple((label, SCENE_OF[f"overtopping_{label}"], foreshore)
+               for label, foreshore in (("non-impulsive", False), ("impulsive", True)))
 """(label, scene, foreshore: EurOtop's foreshore formulas 7.5/7.7/7.8, else eq. 7.1)."""
 
 
@@ -37,7 +38,7 @@ def overtopping(size: str, out_dir: Path, scheme: str | None = None,
                 ranks: int | None = None, changes: Changes = None) -> CaseReport:
     rep = None
     for label, name, foreshore in FLUMES:
-        scene = case_scene(f"overtopping_{label}", name, size, scheme=scheme, ranks=ranks,
+        scene = case_scene(f"overtopping_{label}", size, scheme=scheme, ranks=ranks,
                            changes=changes)
         run_dir, wall = run(scene, out_dir / name)
         res = read_results(reduce_run(run_dir))

@@ -105,7 +105,7 @@ def sea_state(size: str, out_dir: Path, scheme: str | None = None,
                 f"gauges at x = {list(scene.output.gauges)} m; absorption "
                 f"{'on' if scene.paddle.absorb else 'off'}; scheme {scene.scheme.name}")
 
-    return _sea_state_case("sea_state", "seawall_jonswap", "JONSWAP sea state: Hm0 and peak "
+    return _sea_state_case("sea_state", "JONSWAP sea state: Hm0 and peak "
                            "period of the incident waves at the seawall's toe vs the target",
                            note, size, out_dir, scheme, ranks, changes)
 
@@ -121,26 +121,26 @@ def calibration(size: str, out_dir: Path, scheme: str | None = None,
                 f"{list(scene.output.gauges)} m; damping zone {scene.damping.length:g} m "
                 f"at {scene.damping.rate:g} 1/s; scheme {scene.scheme.name}")
 
-    return _sea_state_case("calibration", "jonswap_calibration", "JONSWAP sea state without "
+    return _sea_state_case("calibration", "JONSWAP sea state without "
                            "the seawall: Hm0 and peak period of the waves at the gauges vs the "
                            "target, the damping zone's reflection", note, size, out_dir, scheme,
                            ranks, changes, where="at the gauges (no seawall)",
                            reflector="the damping zone's reflection", kr_target=KR_ZONE)
 
 
-def _sea_state_case(name: str, scene_name: str, title: str, note, size: str, out_dir: Path,
+def _sea_state_case(name: str, title: str, note, size: str, out_dir: Path,
                     scheme: str | None, ranks: int | None, changes: Changes,
                     **where) -> CaseReport:
-    """Run scene_name at the size with its sea state as long as the run, and report
+    """Run the case's scene at the size with its sea state as long as the run, and report
     :func:`toe_metrics` (`where`: its place and reflector keywords) and note(scene,
     settings)."""
-    scene = case_scene(name, scene_name, size, scheme=scheme, ranks=ranks, changes=changes)
+    scene = case_scene(name, size, scheme=scheme, ranks=ranks, changes=changes)
     # the sea state as long as the run: its Hm0 and Tp need many more waves than the scene's
     # 60 s show (a 30 s window of it holds 4 std = 0.49 m of its Hs = 0.8 m)
     scene = scene.replace({"paddle.duration": scene.time.t_end})
     run_dir, wall = run(scene, out_dir / name)
     res = read_results(reduce_run(run_dir))
-    rep = CaseReport(name, title, f"{scene_name}.toml", scene.resolution.dx,
+    rep = CaseReport(name, title, f"{scene.name}.toml", scene.resolution.dx,
                      geometry.particle_counts(scene)["total"], wall, run_dir=run_dir)
     rep.metrics += toe_metrics(scene, res, out_dir / f"{name}.png", **where)
     rep.figures.append(out_dir / f"{name}.png")
