@@ -53,7 +53,7 @@ using namespace FixConst;
 
 FixWavePaddle::FixWavePaddle(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), xoff(nullptr), absorb(0), fluid_groupbit(0), depth(0.0), gravity(0.0),
-    band(0.0), face_offset(0.0), vrest{0.0, 0.0}, drift(0.0), drift_time(0.0), eta_meas(0.0),
+    band(0.0), face_offset(0.0), vrest{0.0, 0.0}, drift(0.0), drift_time(0.0), err_mean(0.0), eta_meas(0.0),
     eta_tgt(0.0), ucorr(0.0)
 {
   int iarg;
@@ -241,7 +241,8 @@ void FixWavePaddle::band_volumes(double xface, double *vol) const
    c1 = w/2 + edge^2 / (24 w) and c2 = 3w/2; eta_m is their linear
    extrapolation to the face (a single band's elevation is that of a point w/2
    out: a phase error of k w/2 that reflects waves); the correction
-   u_c = -sqrt(g/h) (eta_m - eta_t(t)), with keyword drift T also - offset / T;
+   u_c = -sqrt(g/h) (eta_m - eta_t(t)); with keyword drift T the running mean of
+   eta_m - eta_t over T is taken out of it and the offset pulled back, - offset / T;
    with advance (a time step) the paddle's position gains u_c dt
 ------------------------------------------------------------------------- */
 
@@ -257,11 +258,17 @@ void FixWavePaddle::absorption(double t, bool advance)
   const double c2 = 1.5 * band;
   eta_meas = eta1 - c1 * (eta2 - eta1) / (c2 - c1);
   eta_tgt = target.value(t - tstart);
-  ucorr = -std::sqrt(gravity / depth) * (eta_meas - eta_tgt);
-  // drift: a slow pull back to the table (a first-order high-pass of the correction with
-  // time constant T), so that the absorption's offset cannot walk off over a long record
+  const double err = eta_meas - eta_tgt;
+  // drift: the absorption ignores what is slower than T. A steady error (the bands read a
+  // mean level near the face that differs from the rest one) would otherwise hold the
+  // paddle at an offset of -sqrt(g/h) T times it, and the flume's level with it; the pull
+  // takes back what the running mean leaves
+  ucorr = -std::sqrt(gravity / depth) * (err - err_mean);
   if (drift_time > 0.0) ucorr -= drift / drift_time;
-  if (advance) drift += ucorr * update->dt;
+  if (advance) {
+    drift += ucorr * update->dt;
+    if (drift_time > 0.0) err_mean += (err - err_mean) * update->dt / drift_time;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -311,22 +318,27 @@ void FixWavePaddle::initial_integrate(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
-   absorb: the integral of u_c [length] and the bands' rest volumes [area]
+   absorb: the integral of u_c [length], the bands' rest volumes [area] and the running
+   mean of eta_m - eta_t [length], after a NaN that marks this layout (a restart of an
+   earlier build starts with the integral, finite, and has no running mean)
 ------------------------------------------------------------------------- */
 
 void FixWavePaddle::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[3] = {drift, vrest[0], vrest[1]};
+  const double list[5] = {std::numeric_limits<double>::quiet_NaN(), drift, vrest[0], vrest[1],
+                          err_mean};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 3, fp);
+  fwrite(list, sizeof(double), 5, fp);
 }
 
 void FixWavePaddle::restart(char *buf)
 {
   if (!absorb) return;
-  const auto *list = reinterpret_cast<double *>(buf);
+  auto *list = reinterpret_cast<double *>(buf);
+  const bool with_mean = std::isnan(list[0]);
+  if (with_mean) list++;
   // the offsets were taken against the position without the integral: move them by it
   const double d = list[0];
   for (int i = 0; i < atom->nlocal; i++)
@@ -335,6 +347,7 @@ void FixWavePaddle::restart(char *buf)
   drift = d;
   vrest[0] = list[1];
   vrest[1] = list[2];
+  err_mean = with_mean ? list[3] : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -52,10 +52,12 @@ class FixWavePaddle : public Fix {
 
   // absorb: fluid group, depth h [m], g [m/s^2], band width [m], the face's offset from the
   // paddle position [m], the two bands' rest volumes [m^2], the integral of u_c [m], the
-  // drift's time constant [s] of the pull back to the table (0: off), and the last measured
-  // and target elevations [m] and correction [m/s]
+  // drift's time constant [s] (0: off) of the pull back to the table and of the running mean
+  // of eta_m - eta_t [m] taken out of the correction, and the last measured and target
+  // elevations [m] and correction [m/s]
   int absorb, fluid_groupbit;
-  double depth, gravity, band, face_offset, vrest[2], drift, drift_time, eta_meas, eta_tgt, ucorr;
+  double depth, gravity, band, face_offset, vrest[2], drift, drift_time, err_mean, eta_meas,
+      eta_tgt, ucorr;
 
   double elapsed_time() const;
   void apply(double t);

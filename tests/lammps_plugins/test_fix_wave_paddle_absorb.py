@@ -65,19 +65,23 @@ def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path, drift_
     lmp = new_lammps()
     setup_absorbing_paddle(lmp, write_table3(tmp_path / "paddle3.txt"),
                            f"drift {drift_time}" if drift_time else "")
-    pull = 1.0 / drift_time if drift_time else 0.0  # the drift keyword: u_c - offset / T
-    drift, dt, step = 0.0, 1e-3, 0
+    # the drift keyword: the running mean of eta_m - eta_t over T out of u_c, - offset / T
+    pull = 1.0 / drift_time if drift_time else 0.0
+    drift, mean, dt, step = 0.0, 0.0, 1e-3, 0
     for rho, steps in ((RHO0, 300), (990.0, 300), (985.0, 300)):  # eta_m = 0, 3.3, 4.9 mm
         lmp.command(f"set group fluid sph/rho {rho}")
         eta_m = ABS_K * n_band * (FLUID_MASS / rho - FLUID_MASS / RHO0) / ABS["width"]
         for _ in range(steps // 50):
             lmp.command("run 50 pre no post no")
             for k in range(step + 1, step + 51):
-                before = drift  # the step's correction pulls by the offset it starts from
-                drift += (-np.sqrt(ABS["g"] / ABS["h"]) * (eta_m - ce(k * dt)) - pull * before) * dt
+                # the step's correction starts from the offset and the mean it finds
+                before, mean_before, err = drift, mean, eta_m - ce(k * dt)
+                drift += (-np.sqrt(ABS["g"] / ABS["h"]) * (err - mean) - pull * before) * dt
+                mean += (err - mean) * dt * pull
             step += 50
             t = sim_time(lmp)
-            u_c = -np.sqrt(ABS["g"] / ABS["h"]) * (eta_m - ce(t)) - pull * before
+            u_c = (-np.sqrt(ABS["g"] / ABS["h"]) * (eta_m - ce(t) - mean_before)
+                   - pull * before)
             x = positions_by_id(lmp)[:4, 0]
             v = np.array(lmp.numpy.extract_atom("v"), copy=True)
             ids = np.array(lmp.numpy.extract_atom("id"), copy=True)
@@ -87,10 +91,40 @@ def test_absorb_corrects_the_velocity_by_the_measured_elevation(tmp_path, drift_
             assert lmp.extract_fix("pad", 0, 1, 2) == pytest.approx(eta_m, abs=1e-15)
             assert lmp.extract_fix("pad", 0, 1, 3) == pytest.approx(float(ce(t)), abs=1e-15)
             assert lmp.extract_fix("pad", 0, 1, 4) == pytest.approx(drift, abs=1e-14)
-    assert abs(drift) > 1e-3  # the correction moved the paddle by millimetres
-    if drift_time:  # pulled back: the offset settles at -T sqrt(g/h) (eta_m - eta_t)
-        assert abs(drift) < 1.2 * drift_time * np.sqrt(ABS["g"] / ABS["h"]) * abs(eta_m)
+    assert abs(drift) > 1e-3 if not drift_time else abs(drift) > 1e-5  # it moved the paddle
+    if drift_time:  # the steady part of the error is taken out: the offset stays below its
+        # bound without the running mean, T sqrt(g/h) |eta_m - eta_t|
+        assert abs(drift) < 0.5 * drift_time * np.sqrt(ABS["g"] / ABS["h"]) * abs(eta_m)
     lmp.close()
+
+
+def test_drift_brings_the_paddle_back_from_a_steady_error(tmp_path):
+    """A still paddle table with the fluid 1 % light (eta_m - eta_t = b = 3.3 mm, steady):
+    without drift the paddle walks back at sqrt(g/h) b; with drift T the offset peaks near
+    -sqrt(g/h) b T / e (at t ~ T) and decays back to the table, instead of settling at
+    -sqrt(g/h) b T as a pull alone would hold it."""
+    still = tmp_path / "still3.txt"
+    still.write_text("0 0 0\n1 0 0\n")
+    T, dt = 0.1, 1e-3
+    n_band = FLUID_X.size * FLUID_Y.size
+    b = ABS_K * n_band * (FLUID_MASS / 990.0 - FLUID_MASS / RHO0) / ABS["width"]
+    scale = np.sqrt(ABS["g"] / ABS["h"]) * b * T
+    offsets = {}
+    for extra in ("", f"drift {T}"):
+        lmp = new_lammps()
+        setup_absorbing_paddle(lmp, str(still), extra)
+        lmp.command("set group fluid sph/rho 990")
+        trace = []
+        for _ in range(16):  # 8 T
+            lmp.command(f"run {int(0.5 * T / dt)} pre no post no")
+            trace.append(lmp.extract_fix("pad", 0, 1, 4))
+        offsets[extra] = np.array(trace)
+        lmp.close()
+    walked = offsets[""]
+    assert walked[-1] == pytest.approx(-np.sqrt(ABS["g"] / ABS["h"]) * b * 8 * T, rel=0.02)
+    pulled = offsets[f"drift {T}"]
+    assert -0.45 * scale < pulled.min() < -0.3 * scale  # t e^{-t/T}: -0.37 at t = T
+    assert abs(pulled[-1]) < 0.03 * scale  # 8 T later: back on the table (8 e^-8 = 0.3 %)
 
 
 def _soft_step(s, a):
@@ -127,11 +161,14 @@ def test_absorb_weighs_an_atom_by_the_two_soft_edged_bands(tmp_path, s):
     lmp.close()
 
 
-def test_absorb_restart_continues_the_correction(tmp_path):
+@pytest.mark.parametrize("extra", ["", "drift 0.2"])
+def test_absorb_restart_continues_the_correction(tmp_path, extra):
+    """The integral of u_c, the rest volumes and (with drift) the error's running mean go
+    into the restart: the resumed run follows the uninterrupted one to round-off."""
     table = write_table3(tmp_path / "paddle3.txt")
     restart = tmp_path / "absorb.restart"
     full = new_lammps()
-    setup_absorbing_paddle(full, table)
+    setup_absorbing_paddle(full, table, extra)
     full.command("set group fluid sph/rho 995")
     full.command("run 400")
     full.command(f"write_restart {restart}")
@@ -144,7 +181,7 @@ def test_absorb_restart_continues_the_correction(tmp_path):
     resumed = new_lammps()
     resumed.command(f"read_restart {restart}")
     resumed.command(f"fix pad paddle wave/paddle {LAW['x0']} table {table} "
-                    f"absorb fluid {ABS['h']} {ABS['g']} {ABS['width']}")
+                    f"absorb fluid {ABS['h']} {ABS['g']} {ABS['width']} {extra}")
     for x_ref, drift_ref in reference:
         resumed.command("run 40 pre no post no")
         np.testing.assert_allclose(positions_by_id(resumed)[:4, 0], x_ref, rtol=0, atol=1e-13)

@@ -200,9 +200,10 @@ class PaddleLaw(_Section):
                  whose volumes give the elevation at the face (absorb; the plugin's doc
                  page fix_wave_paddle.rst); default half the still-water depth
                  at the paddle, at least 4 dx (scene.paddle.absorb_band); in [2 dx, L / 4].
-    absorb_drift time constant [s] of the absorbing paddle's pull back to its table
-                 (fix wave/paddle drift), > 0; default none: no pull.  Ten peak periods
-                 leave the wave band absorbed and keep a long record's offset bounded.
+    absorb_drift time constant [s] (fix wave/paddle drift), > 0: the absorption ignores
+                 what is slower (the running mean of its error over it is taken out, the
+                 paddle pulled back to its table); default none.  Ten peak periods leave
+                 the wave band absorbed and keep a long record's offset bounded.
     t_start      time the paddle starts moving [s] (every form).
 
     Note: lam = 0 is rejected although fix wave/paddle accepts it: then 1 - exp(0 tau) = 0 for
