@@ -80,10 +80,9 @@ def case_scene(case: str, size: str, wide_band: bool = False,
                scheme: str | None = None, ranks: int | None = None,
                changes: Changes = None) -> Scene:
     """The scene of `case` (a SIZES key: SCENE_OF) at the size's dx and t_end, with `scheme`
-    and `ranks` (None: the
-    scene's own) and the user's `changes` (Scene.replace keys, `seawall validate --set`)
-    last; wide_band: dump fluid out to 4h + dx from the wall, enough for probes set back from
-    the face by up to 2h."""
+    and `ranks` (None: the scene's own) and the user's `changes` (Scene.replace keys,
+    `seawall validate --set`) last; wide_band: dump fluid out to 4h + dx from the wall,
+    enough for probes set back from the face by up to 2h."""
     dx, t_end = SIZES[size][case]
     base = load_scene(scene_file(SCENE_OF[case]))
     if scheme is not None:
