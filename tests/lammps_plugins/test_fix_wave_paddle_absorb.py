@@ -180,8 +180,8 @@ def test_absorb_restart_continues_the_correction(tmp_path, extra):
 
     resumed = new_lammps()
     resumed.command(f"read_restart {restart}")
-    resumed.command(f"fix pad paddle wave/paddle {LAW['x0']} table {table} "
-                    f"absorb fluid {ABS['h']} {ABS['g']} {ABS['width']} {extra}")
+    resumed.command(f"fix pad paddle wave/paddle {LAW['x0']} table {table} absorb fluid "
+                    f"{ABS['h']} {ABS['g']} {ABS['width']} {extra}")
     for x_ref, drift_ref in reference:
         resumed.command("run 40 pre no post no")
         np.testing.assert_allclose(positions_by_id(resumed)[:4, 0], x_ref, rtol=0, atol=1e-13)

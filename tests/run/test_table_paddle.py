@@ -14,7 +14,7 @@ from seawall.model import paddle_series as ps
 from seawall.run.pipeline import run_scene
 from seawall.run.rundir import PADDLE_TABLE, RunDir
 from seawall.run.wave_vars import lammps_vars
-from seawall.scene import load_scene
+from seawall.scene import derived, load_scene
 from seawall.scene.paddle import absorber_target, scene_series
 from testkit import SCENES
 
@@ -86,9 +86,11 @@ def test_the_reducer_gives_the_tables_commanded_position(table_run):
 
 @pytest.fixture(scope="module")
 def absorbing_run(table_run, tmp_path_factory):
-    """The same tank and sea state with active absorption (paddle.absorb)."""
+    """The same tank and sea state with active absorption (paddle.absorb), paddle.dat written
+    every step (the probe rate 1 / dt)."""
     scene = table_run[0].replace({"paddle.absorb": True, "paddle.absorb_band": 0.4,
                                   "paddle.absorb_drift": 0.5})
+    scene = scene.replace({"output.probe_rate": 1.0 / derived(scene)["dt"]})
     out = tmp_path_factory.mktemp("absorbing_run")
     run_scene(scene, out, ranks=1, timeout=600)
     return scene, RunDir(out)
@@ -112,14 +114,23 @@ def test_absorption_reaches_fix_wave_paddle_and_paddle_dat(absorbing_run):
     x_tab = ps.table_position(pad["time"], t, x, scene.geometry.x0)
     np.testing.assert_allclose(pad["x_measured"], x_tab + pad["absorb_offset"], rtol=0,
                                atol=1e-11)
-    # the drift's pull uses the offset the step starts from: paddle.dat's of the row before
-    # (rows every probe_every steps) is close, not equal, so the pull is bounded, not matched
-    u_c = -np.sqrt(scene.fluid.g / h) * (pad["eta_measured"] - pad["eta_target"])
-    pull = pad["v_measured"] - ps.table_velocity(pad["time"], t, x) - u_c
-    np.testing.assert_allclose(pull, -pad["absorb_offset"] / 0.5, rtol=0,
-                               atol=2e-3 * np.abs(pad["v_measured"]).max() + 1e-9)
+    # drift T: u_c = -sqrt(g/h) (err - mean) - offset / T with err = eta_measured - eta_target,
+    # its running mean over T and the offset as the step finds them (paddle.dat's row before:
+    # a row every step); the mean rebuilt from the rows by the fix's recurrence, which starts
+    # at the first step (row 1: the set-up's row 0 does not update it)
+    T, k = 0.5, np.sqrt(scene.fluid.g / h)
+    err = pad["eta_measured"] - pad["eta_target"]
+    mean = np.zeros_like(err)
+    dt = np.diff(pad["time"])
+    for i in range(2, err.size):
+        mean[i] = mean[i - 1] + (err[i - 1] - mean[i - 1]) * dt[i - 1] / T
+    u_c = -k * (err[1:] - mean[1:]) - pad["absorb_offset"][:-1] / T
+    np.testing.assert_allclose(pad["v_measured"][1:] - ps.table_velocity(pad["time"][1:], t, x),
+                               u_c, rtol=0, atol=1e-6 * np.abs(pad["v_measured"]).max())
+    # the target: the same clamped spline through the table's third column
     np.testing.assert_allclose(pad["eta_target"],
-                               np.interp(pad["time"], t, rows[:, 2]), rtol=0, atol=2e-4)
+                               ps.table_position(pad["time"], t, rows[:, 2], 0.0),
+                               rtol=0, atol=1e-11)
     # it acted: the water in front of the paddle follows the target only roughly
     assert np.abs(pad["absorb_offset"]).max() > 1e-5
     # and eta_measured is the elevation there, not noise: it follows the target's sign
