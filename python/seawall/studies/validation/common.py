@@ -35,7 +35,9 @@ SIZES = {
     "full": {"hydrostatic": (0.01, 40.0), "front": (0.0075, 0.6), "p1": (0.01, 1.8),
              "flume": (0.025, 15.0), "goda_wall": (0.1, 22.0), "absorption": (0.02, 28.0),
              "sea_state": (0.1, 300.0), "calibration": (0.1, 300.0),
-             "overtopping_non-impulsive": (0.025, 90.0),
+             # Rc / dx 10: at 5 the unbroken waves' green water reached the crest as 3
+             # particles, q 0.16 of EurOtop's (results/sea_states.md)
+             "overtopping_non-impulsive": (0.0125, 90.0),
              "overtopping_impulsive": (0.025, 100.0)},
 }
 # the scene (inputs/scenes/NAME.toml) of each part of each case, by its SIZES key
