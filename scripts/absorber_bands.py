@@ -20,14 +20,9 @@ from pathlib import Path
 import numpy as np
 
 from seawall.io.dump import LammpsDump
+from seawall.model.absorber import band_weights, centroids
 from seawall.scene import derived, geometry, scene_from_dict
 from seawall.scene.paddle import absorb_band
-
-EDGE = 0.25  # the bands' soft edge, in units of w (fix_wave_paddle.rst)
-
-
-def soft_step(s, a, edge):
-    return np.clip((a + 0.5 * edge - s) / edge, 0.0, 1.0)
 
 
 def main() -> None:
@@ -39,8 +34,7 @@ def main() -> None:
     scene = scene_from_dict(json.loads((args.run_dir / "run.json").read_text())["scene"])
     dx, rho0, w = scene.resolution.dx, scene.fluid.rho0, absorb_band(scene)
     y_swl = derived(scene)["y_swl"]
-    e = EDGE * w
-    c1, c2 = 0.5 * w + e * e / (24.0 * w), 1.5 * w
+    c1, c2 = centroids(w)
     dump = LammpsDump(args.run_dir / "dump.snap.lammpstrj", dt=derived(scene)["dt"],
                       columns=("type", "x", "y", "c_rho"))
     rows, first = [], None
@@ -49,8 +43,7 @@ def main() -> None:
         face = x[typ == geometry.PADDLE].max()  # the paddle group's front, as the fix takes it
         fl = typ == geometry.FLUID
         s, v, yf = x[fl] - face, rho0 * dx * dx / rho[fl], y[fl]
-        near = soft_step(s, w, e) * (s > 0)
-        far = (soft_step(s, 2 * w, e) - soft_step(s, w, e)) * (s > 0)
+        near, far = band_weights(s, w)
         col = np.floor(s / dx).astype(int)
         tops = []
         for lo, hi in ((0.0, w), (w, 2 * w)):
